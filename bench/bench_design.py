@@ -101,6 +101,23 @@ def main(argv=None) -> int:
         grid = np.array([120.0])
         population = [_Problem(one, "steel", None, map).design(u) for u in _units(30, 3)]
         single = timed(lambda: evaluate_many(one, [design], grid=grid), args.repeat)
+        # the compiled edge search alone (numba, float64: the cell is double-safe), and the
+        # one-design evaluation with numba switched off (the NumPy exact path)
+        from dsvib.design.evaluate import build_cell
+        from dsvib.periodic import exact
+        from dsvib.periodic.exact import fast
+
+        cell = build_cell(one, design)
+        edges_only = timed(lambda: exact.all_band_edges_hz(cell, 120.0, fmax_hz=200.0), args.repeat)
+        compiled = fast.AVAILABLE
+        fast.AVAILABLE = False
+        try:
+            single_np = timed(lambda: evaluate_many(one, [design], grid=grid), args.repeat)
+            edges_np = timed(
+                lambda: exact.all_band_edges_hz(cell, 120.0, fmax_hz=200.0), args.repeat
+            )
+        finally:
+            fast.AVAILABLE = compiled
         batch = timed(lambda: evaluate_many(one, population, grid=grid), args.repeat)
         per_cell = timed(lambda: _evaluate_fe(one, design, grid), args.repeat)
         saved = kernel._exact
@@ -116,7 +133,10 @@ def main(argv=None) -> int:
         )
         for label, t in (
             ("batched, per design of 30", per_design),
-            ("one design alone", single["best"]),
+            (f"one design alone{' (compiled)' if compiled else ''}", single["best"]),
+            ("one design alone, NumPy only", single_np["best"]),
+            (f"edges only{' (compiled)' if compiled else ''}", edges_only["best"]),
+            ("edges only, NumPy only", edges_np["best"]),
             ("exact kernel cell by cell", per_cell["best"]),
             ("FE Bloch path (baseline)", base["best"]),
         ):
@@ -141,6 +161,18 @@ def main(argv=None) -> int:
                 "target": TARGET_EVAL_S,
                 "ok": single["best"] < TARGET_EVAL_S and base["best"] / single["best"] >= 100.0,
                 "note": "baseline: FE Bloch path, same cell",
+            }
+        )
+        rows.append(
+            {
+                "name": "all_band_edges_hz of the cell, 3 families, 1 speed"
+                + (" (compiled)" if compiled else " (numba missing)"),
+                "ours": edges_only["best"],
+                "baseline": base["best"],
+                "ratio": base["best"] / edges_only["best"],
+                "target": TARGET_EVAL_S,
+                "ok": True,
+                "note": "edges only (no attenuation); baseline: FE Bloch design evaluation",
             }
         )
         # the optimiser's own question: full-scale-29-33hz, lateral, 3 speeds

@@ -24,6 +24,7 @@ import numpy as np
 
 from ..periodic import UnitCell, complex_band_structure, stop_bands
 from ..periodic import exact as _exact_module
+from ..periodic.exact import fast as _fast
 from ..periodic.exact import kernel as _exact_kernel
 from ..periodic.exact import segments as _exact_segments
 from ..periodic.exact.precision import waves_precision
@@ -143,6 +144,12 @@ def batch(
     two_pi = 2.0 * math.pi
     for (lateral, _n, dtype), idx in groups.items():
         cells = [problems[i][0] for i in idx]
+        if len({id(c) for c in cells}) == 1 and _fast.usable(cells[0], dtype):
+            for i, res in zip(
+                idx, _compiled(problems, idx, hz, tension, fmax_hz, min_width_hz, clip), strict=True
+            ):
+                out[i] = res
+            continue
         if lateral:
             names = _exact_segments.SegmentStack.FIELDS
             arrays = {n: np.array([[getattr(s, n) for s in c] for c in cells]).T for n in names}
@@ -177,3 +184,25 @@ def batch(
         for j, i in enumerate(idx):
             out[i] = (e[owner == j].reshape(-1, 2), alpha[j])
     return out
+
+
+def _compiled(problems, idx, hz, tension, fmax_hz, min_width_hz, clip):
+    """:func:`batch` of the problems ``idx`` of one design on the compiled path of the exact
+    kernel (``dsvib.periodic.exact.fast``: the same edge search, float64, no NumPy per-call
+    overhead): (edges Hz, attenuation) of each."""
+    two_pi = 2.0 * math.pi
+    segs = problems[idx[0]][0]
+    keys = [(problems[i][1], None) for i in idx]
+    spins = [problems[i][2] for i in idx]
+    per, _open = _fast.band_edges(
+        segs, keys, spins, tension, two_pi * fmax_hz, two_pi * min_width_hz, clip
+    )
+    sizes = [np.size(hz[i]) for i in idx]
+    if not sum(sizes):
+        return [(e / two_pi, np.zeros(0)) for e in per]
+    om = two_pi * np.concatenate([np.asarray(hz[i], dtype=float).ravel() for i in idx])
+    which = np.repeat(np.arange(len(idx)), sizes)
+    alpha = np.split(
+        _fast.attenuation(segs, keys, spins, tension, which, om), np.cumsum(sizes)[:-1]
+    )
+    return [(e / two_pi, a) for e, a in zip(per, alpha, strict=True)]

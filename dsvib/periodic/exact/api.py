@@ -33,6 +33,7 @@ from ..cell import FAMILIES, WHIRLS, UnitCell, as_cell
 from ..complex_bands import ComplexBandStructure, WaveAttenuation
 from ..results import MIN_WIDTH_HZ, StopBand, StopBands
 from ..waves import DEFAULT_FMAX_HZ, normalise_families
+from . import fast
 from .cells import cell_tension, cell_waves
 from .kernel import OMEGA_FLOOR, Problem, classify_t, edges
 from .precision import waves_precision
@@ -103,6 +104,12 @@ def all_band_edges_hz(
     """
     fmax_hz = checks.positive("fmax_hz", fmax_hz)
     min_w = hz_to_rad_s(checks.non_negative("min_width_hz", min_width_hz))
+    fast_out = _compiled_edges_hz(
+        cell, rpm, families, fmax_hz, beam, lateral_added_mass_per_length, tension, min_w,
+        precision, _whirl,
+    )  # fmt: skip
+    if fast_out is not None:
+        return fast_out
     _, _, probs = _problems(
         cell, rpm, families, beam, lateral_added_mass_per_length, tension, _whirl, precision
     )
@@ -110,6 +117,39 @@ def all_band_edges_hz(
     for prob, keys in probs:
         for key, e in zip(keys, edges(prob, hz_to_rad_s(fmax_hz), min_w), strict=True):
             out[key] = e / (2.0 * np.pi)
+    return out
+
+
+def _compiled_edges_hz(cell, rpm, families, fmax_hz, beam, added, tension, min_w, precision, whirl):
+    """:func:`all_band_edges_hz` on the compiled path (:mod:`.fast`), or None where the cell
+    may not take it (numba missing, extended precision needed, Timoshenko segments)."""
+    if not fast.AVAILABLE:
+        return None
+    cell = as_cell(cell)
+    rpm = checks.real("rpm", rpm)
+    segs = cell_waves(cell, beam, added)
+    if not fast.usable(segs, waves_precision(segs, precision)):
+        return None
+    force = cell_tension(cell, tension)
+    spin = abs(rpm_to_rad_s(rpm))
+    fams = normalise_families(families)
+    batches = []
+    if "lateral" in fams:
+        if spin > 0.0:
+            chosen = (whirl,) if isinstance(whirl, str) else tuple(whirl)
+            dirs = [w for w in WHIRLS if w in chosen]
+            signs = {WHIRLS[0]: spin, WHIRLS[1]: -spin}
+            batches.append(([("lateral", w) for w in dirs], [signs[w] for w in dirs]))
+        else:
+            batches.append(([("lateral", None)], [0.0]))
+    rods = [(f, None) for f in fams if f != "lateral"]
+    if rods:
+        batches.append((rods, [0.0] * len(rods)))
+    out = {}
+    for keys, spins in batches:
+        e, _ = fast.band_edges(segs, keys, spins, force, hz_to_rad_s(fmax_hz), min_w)
+        for key, ek in zip(keys, e, strict=True):
+            out[key] = ek / (2.0 * np.pi)
     return out
 
 

@@ -1,0 +1,120 @@
+"""The compiled path of the exact kernel (numba, float64; the ``fast`` extra), with the
+NumPy path as fall-back.
+
+:func:`usable` says whether a cell may take it: numba importable (:data:`AVAILABLE`), the
+cell double-safe by :func:`.precision.waves_precision` (the lab cell is not: its insert
+makes the condensation cancel more digits than double has, and numba has no long double)
+and no Timoshenko segment. :func:`band_edges` then returns the same edges as
+:func:`.kernel.edges` / :func:`.kernel.edges_flat` (the same algorithm, :mod:`.jit_edges`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import kernel as _kernel
+
+try:  # numba is optional: without it everything runs on the NumPy path
+    from . import jit_edges as _jit
+except ImportError:  # pragma: no cover - exercised by monkeypatching AVAILABLE
+    _jit = None  # type: ignore[assignment]
+
+AVAILABLE = _jit is not None
+"""True when numba imports (tests set it False to check the fall-back)."""
+
+
+def usable(segs, dtype) -> bool:
+    """True when the cell's :class:`~.segments.SegmentWaves` ``segs`` may use the compiled
+    path at the floating type ``dtype`` chosen for it."""
+    return (
+        AVAILABLE and np.dtype(dtype) == np.float64 and all(s.shear_stiffness == 0.0 for s in segs)
+    )
+
+
+def lateral_props(segs) -> np.ndarray:
+    """(n_segments, 5): L, EI, rho I, rho I_p, m of each segment."""
+    return np.array(
+        [
+            [s.length, s.bending_stiffness, s.rotary_inertia, s.polar_inertia, s.lateral_mass]
+            for s in segs
+        ],
+        dtype=float,
+    )
+
+
+def rod_props(segs, family: str) -> np.ndarray:
+    """(n_segments, 5): L, sqrt(rho / E), sqrt(EA rho A), 0, 0 of each segment."""
+    rows = []
+    for s in segs:
+        k, m = (
+            (s.axial_stiffness, s.axial_inertia)
+            if family == "axial"
+            else (s.torsional_stiffness, s.torsional_inertia)
+        )
+        rows.append([s.length, np.sqrt(m / k), np.sqrt(k * m), 0.0, 0.0])
+    return np.array(rows, dtype=float)
+
+
+def _props(segs, keys):
+    if _jit is None:
+        raise RuntimeError("the compiled exact kernel needs numba (pip install dsvib[fast])")
+    lateral = keys[0][0] == "lateral"
+    if any((f == "lateral") != lateral for f, _ in keys):
+        raise ValueError("keys must be all lateral or all rods (axial, torsional) in one call")
+    if lateral:
+        one = lateral_props(segs)
+        return True, np.ascontiguousarray(np.broadcast_to(one, (len(keys), *one.shape)))
+    return False, np.stack([rod_props(segs, f) for f, _ in keys])
+
+
+def attenuation(segs, keys, spins, tension: float, which, omega) -> np.ndarray:
+    """Attenuation (nepers per cell) of the least attenuated wave of problem ``which[j]``
+    (an index into ``keys``, as :func:`band_edges`) at ``omega[j]`` rad/s: the batch
+    attenuation of :func:`dsvib.design.kernel.batch` (0 at omega = 0)."""
+    lateral, props = _props(segs, keys)
+    assert _jit is not None
+    return _jit.attenuation(
+        lateral,
+        props,
+        np.asarray(spins, dtype=float),
+        float(tension),
+        np.asarray(which, dtype=np.int64),
+        np.asarray(omega, dtype=float),
+        float(_kernel.OMEGA_FLOOR),
+    )
+
+
+def band_edges(
+    segs,
+    keys,
+    spins,
+    tension: float,
+    om_max: float,
+    min_width: float,
+    clip: bool = False,
+):
+    """Edges (rad/s) of one batch of one cell: ``keys`` the (family, whirl) of each problem
+    (all lateral or all rods), ``spins`` s |Omega| of each (0 for rods).
+
+    Returns ``(edges, open)``: lists of (m, 2) arrays and (m,) flags, one per problem, as
+    :func:`.kernel.edges_flat` split by problem. Raises ValueError where that does (a band
+    starting below om_max that does not close below 100 om_max)."""
+    lateral, props = _props(segs, keys)
+    assert _jit is not None
+    e, op, status = _jit.cell_edges(
+        lateral,
+        props,
+        np.asarray(spins, dtype=float),
+        float(tension),
+        float(om_max),
+        float(min_width),
+        bool(clip),
+        float(_kernel.POINTS_PER_PI),
+        int(_kernel.MIN_POINTS),
+    )
+    if status:
+        raise ValueError(
+            "a stop band that starts below fmax_hz does not close below "
+            f"{100.0 * om_max / (2 * np.pi):.4g} Hz"
+        )
+    return list(e), list(op)

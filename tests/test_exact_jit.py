@@ -1,0 +1,159 @@
+"""The compiled (numba, float64) path of the exact kernel (dsvib.periodic.exact.fast) gives
+the bands of the NumPy path, refuses cells that need extended precision, and everything
+still works without numba."""
+
+import numpy as np
+import pytest
+from test_exact_kernel import _fmax, _random_cell
+
+from dsvib.dissertation.chapter3 import full_scale_cell, lab_cell
+from dsvib.periodic import exact, stop_bands
+from dsvib.periodic.exact import fast
+from dsvib.periodic.exact.cells import cell_waves
+from dsvib.periodic.exact.precision import waves_precision
+
+pytestmark = pytest.mark.skipif(not fast.AVAILABLE, reason="numba not installed")
+
+
+def _both(monkeypatch, cell, rpm, **kw):
+    """(compiled, NumPy) edges of every family and whirl."""
+    a = exact.all_band_edges_hz(cell, rpm, **kw)
+    with monkeypatch.context() as m:
+        m.setattr(fast, "AVAILABLE", False)
+        b = exact.all_band_edges_hz(cell, rpm, **kw)
+    return a, b
+
+
+def _assert_same(a, b, rtol=1e-9):
+    assert a.keys() == b.keys()
+    for k in a:
+        assert a[k].shape == b[k].shape, (k, a[k], b[k])
+        np.testing.assert_allclose(a[k], b[k], rtol=rtol, atol=0.0, err_msg=str(k))
+
+
+def test_random_double_safe_cells_same_bands(monkeypatch):
+    """>= 30 random double-safe cells (every family, 0-3000 rpm, with and without tension):
+    the same bands, edges within 1e-9 relative; at least one band found in each family."""
+    rng = np.random.default_rng(2026)
+    n, tensioned, spinning, found = 0, 0, 0, set()
+    while n < 36:
+        cell, rpm = _random_cell(rng)
+        if waves_precision(cell_waves(cell)) != np.float64:
+            continue
+        a, b = _both(monkeypatch, cell, rpm, fmax_hz=_fmax(cell))
+        _assert_same(a, b)
+        found |= {k[0] for k, e in a.items() if e.size}
+        n += 1
+        tensioned += cell.tension > 0.0
+        spinning += rpm > 0.0
+    assert tensioned >= 5 and n - tensioned >= 5 and spinning >= 5
+    assert found == {"lateral", "axial", "torsional"}
+
+
+def test_full_scale_cell_same_bands_and_stop_bands(monkeypatch):
+    """Table 3.3's full-scale cell at rest and at 120 rpm, bands up to 200 Hz; also through
+    stop_bands(method="exact")."""
+    cell = full_scale_cell()
+    assert waves_precision(cell_waves(cell)) == np.float64
+    for rpm in (0.0, 120.0):
+        a, b = _both(monkeypatch, cell, rpm, fmax_hz=200.0)
+        assert sum(e.shape[0] for e in a.values()) >= 2
+        _assert_same(a, b)
+    sa = stop_bands(cell, rpm=120.0, fmax_hz=200.0, method="exact")
+    monkeypatch.setattr(fast, "AVAILABLE", False)
+    sb = stop_bands(cell, rpm=120.0, fmax_hz=200.0, method="exact")
+    assert len(sa.bands) == len(sb.bands) >= 2
+    for x, y in zip(sa.bands, sb.bands, strict=True):
+        assert (x.family, x.whirl) == (y.family, y.whirl)
+        np.testing.assert_allclose([x.lower_hz, x.upper_hz], [y.lower_hz, y.upper_hz], rtol=1e-9)
+
+
+def test_lab_cell_needs_extended_and_is_refused(monkeypatch):
+    """The lab cell needs extended precision alone: the compiled path refuses it (usable is
+    False, never called) and the NumPy result comes back unchanged."""
+    cell = lab_cell()
+    segs = cell_waves(cell)
+    dt = waves_precision(segs)
+    assert dt != np.float64 and not fast.usable(segs, dt)
+    # asked for double explicitly, the compiled path takes it (the caller's choice)
+    assert fast.usable(segs, waves_precision(segs, "double"))
+    calls = []
+    real = fast.band_edges
+    monkeypatch.setattr(fast, "band_edges", lambda *a, **k: calls.append(1) or real(*a, **k))
+    a = exact.all_band_edges_hz(cell, 300.0, fmax_hz=1500.0)
+    assert not calls
+    monkeypatch.setattr(fast, "AVAILABLE", False)
+    b = exact.all_band_edges_hz(cell, 300.0, fmax_hz=1500.0)
+    assert a.keys() == b.keys()
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k])
+
+
+def test_design_evaluation_same_without_numba(monkeypatch):
+    """One design evaluation (issue 10's case: three families, one speed) scores the same
+    with the compiled edge search and without numba."""
+    from dsvib.design import Design, loads
+    from dsvib.design.evaluate import evaluate, evaluate_many
+
+    spec = loads(
+        "[pipe]\nouter_diameter = 0.127\ninner_diameter = 0.095\n[design]\n"
+        'families = ["lateral", "axial", "torsional"]\nrpm = [120.0, 120.0]\n'
+        "[[design.target]]\nlower_hz = 29.0\nupper_hz = 190.0\n[design.bounds]\n"
+        "insert_outer_diameter = [0.13, 0.2159]\ninsert_length = [0.1, 1.5]\n"
+        "cell_length = [2.5, 10.0]\n"
+    )
+    designs = [Design(0.2123, 0.095, 0.2435, 3.104, "steel"), Design(0.19, 0.095, 1.2, 9.0)]
+    grid = np.array([120.0])
+    for d in designs:
+        a = evaluate_many(spec, [d], grid=grid)[0]
+        full_a = evaluate(spec, d, grid=grid)
+        with monkeypatch.context() as m:
+            m.setattr(fast, "AVAILABLE", False)
+            b = evaluate_many(spec, [d], grid=grid)[0]
+            full_b = evaluate(spec, d, grid=grid)
+        assert a.score == pytest.approx(b.score, rel=1e-9, abs=1e-12)
+        assert a.feasible == b.feasible and a.limiting == b.limiting
+        assert len(full_a.stop_bands) == len(full_b.stop_bands) >= 1
+        for x, y in zip(full_a.stop_bands, full_b.stop_bands, strict=True):
+            assert (x["family"], x["whirl"]) == (y["family"], y["whirl"])
+            np.testing.assert_allclose(
+                [x["lower_hz"], x["upper_hz"]], [y["lower_hz"], y["upper_hz"]], rtol=1e-9
+            )
+
+
+def test_refuses_without_numba(monkeypatch):
+    """With numba missing nothing is routed to the compiled path."""
+    monkeypatch.setattr(fast, "AVAILABLE", False)
+    segs = cell_waves(full_scale_cell())
+    assert not fast.usable(segs, np.float64)
+
+
+def test_compiled_attenuation_equals_numpy(monkeypatch):
+    """The compiled attenuation of the design batch equals exact.attenuation (NumPy) on
+    random double-safe cells, every family and whirl, 0 to 1.2 fmax including omega = 0."""
+    from dsvib.units import rpm_to_rad_s
+
+    rng = np.random.default_rng(77)
+    n, worst, stopped = 0, 0.0, 0
+    while n < 12:
+        cell, rpm = _random_cell(rng)
+        segs = cell_waves(cell)
+        if waves_precision(segs) != np.float64:
+            continue
+        n += 1
+        hz = np.concatenate([[0.0], np.linspace(0.0, 1.2 * _fmax(cell), 301)[1:]])
+        spin = abs(rpm_to_rad_s(rpm))
+        cases = [("axial", None, 0.0), ("torsional", None, 0.0)]
+        cases += (
+            [("lateral", "forward", spin), ("lateral", "backward", -spin)]
+            if rpm
+            else [("lateral", None, 0.0)]
+        )
+        for fam, whirl, sp in cases:  # one family per call, as the design batch groups them
+            which = np.zeros(hz.size, dtype=np.int64)
+            mine = fast.attenuation(segs, [(fam, whirl)], [sp], cell.tension, which, 2 * np.pi * hz)
+            ref = exact.attenuation(cell, hz, rpm, fam, whirl)
+            np.testing.assert_allclose(mine, ref, rtol=1e-7, atol=1e-9, err_msg=f"{fam} {whirl}")
+            worst = max(worst, float(np.max(np.abs(mine - ref))))
+            stopped += int(np.sum(ref > 0.0))
+    assert stopped > 100  # the comparison covers stop bands, not only pass bands
