@@ -1,6 +1,7 @@
 """The compiled (numba, float64) path of the exact kernel (dsvib.periodic.exact.fast) gives
 the bands of the NumPy path, refuses cells that need extended precision, and everything
-still works without numba."""
+still works on the NumPy path alone (numba is a dependency; the NumPy path is its
+fall-back and its reference)."""
 
 import numpy as np
 import pytest
@@ -12,7 +13,12 @@ from dsvib.periodic.exact import fast
 from dsvib.periodic.exact.cells import cell_waves
 from dsvib.periodic.exact.precision import waves_precision
 
-pytestmark = pytest.mark.skipif(not fast.AVAILABLE, reason="numba not installed")
+
+
+def test_numba_is_installed():
+    """numba is a dependency of dsvib: without it every cell would silently take the slower
+    NumPy path, so a missing numba fails here instead of skipping the tests below."""
+    assert fast.AVAILABLE
 
 
 def _both(monkeypatch, cell, rpm, **kw):
@@ -157,3 +163,40 @@ def test_compiled_attenuation_equals_numpy(monkeypatch):
             worst = max(worst, float(np.max(np.abs(mine - ref))))
             stopped += int(np.sum(ref > 0.0))
     assert stopped > 100  # the comparison covers stop bands, not only pass bands
+
+
+def test_design_batch_is_one_cell_at_a_time():
+    """On the compiled path a design's evaluation does not depend on the designs evaluated
+    with it: a batch of three gives, bit for bit, what each gives alone."""
+    from dsvib.design import Design, load_design
+    from dsvib.design.evaluate import evaluate_many
+
+    spec = load_design("full-scale-29-33hz")
+    designs = [
+        Design(0.2123, 0.095, 0.2435, 3.104, "steel"),
+        Design(0.19, 0.095, 0.3, 3.5, "steel"),
+        Design(0.2159, 0.095, 0.6, 2.5, "steel"),
+    ]
+    together = evaluate_many(spec, designs, rpm_points=5)
+    for d, ev in zip(designs, together, strict=True):
+        alone = evaluate_many(spec, [d], rpm_points=5)[0]
+        assert alone.score == ev.score and alone.target_scores == ev.target_scores
+        assert alone.stop_bands == ev.stop_bands
+
+
+def test_short_optimisation_on_either_path(monkeypatch):
+    """Chapter 7's short search (seed 2, 8 generations of 15) is feasible on both paths of
+    the kernel, but it is not converged: the edges of the two paths differ by about 1e-10
+    relative, and the COBYLA polish, stopping on the non-smooth attenuation constraint,
+    ends 0.12 % apart in mass (13.457 against 13.474 kg/m here). The test bounds that
+    spread at 0.5 %; the chapter's numbers are those of the compiled path."""
+    from dsvib.design import optimise
+
+    kw = {"seed": 2, "maxiter": 8, "popsize": 5, "rpm_points": 5}
+    a = optimise("full-scale-29-33hz", **kw)
+    with monkeypatch.context() as m:
+        m.setattr(fast, "AVAILABLE", False)
+        b = optimise("full-scale-29-33hz", **kw)
+    assert a.feasible and b.feasible
+    assert a.added_mass_kg_per_m == pytest.approx(b.added_mass_kg_per_m, rel=5e-3)
+    assert min(a.evaluation.score, b.evaluation.score) >= 0.5

@@ -16,11 +16,13 @@ Plain drill pipe
     :mod:`dsvib.design.drillpipe`: API drill-pipe sizes with their tool joints as cells.
 """
 
-from .evaluate import Design, Evaluation, added_mass_per_m, build_cell, evaluate, rpm_grid
+from .candidate import Design
+from .evaluate import added_mass_per_m, build_cell, evaluate, rpm_grid
 from .kernel import KERNEL
 from .materials import DESIGN_MATERIALS, TUNGSTEN_HEAVY_ALLOY
 from .optimise import optimise
 from .result import DesignResult
+from .scores import Evaluation
 from .spec import DesignSpec, Pipe, Target, list_design_presets, load_design, loads
 from .sweep import sweep
 

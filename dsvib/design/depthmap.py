@@ -24,7 +24,8 @@ from ..assembly import Gravity, Segment, Support
 from ..materials import STEEL
 from ..periodic import stop_bands
 from ..sections import Section
-from .evaluate import Design, build_cell
+from .candidate import Design
+from .evaluate import build_cell
 from .spec import DesignSpec
 
 BHA_COLLAR = (0.2286, 0.0762, 150.0)

@@ -20,18 +20,20 @@ smallest at one of its ends.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
-from ..periodic import DB_PER_NEPER, UnitCell
+from ..periodic import UnitCell
 from ..periodic.results import MIN_WIDTH_HZ
 from ..sections import Section
 from ..units import rpm_to_rad_s
 from . import kernel
+from .candidate import Design
 from .kernel import bands_and_attenuation, mesh_elements, whirls
 from .materials import design_material
-from .spec import VARIABLES, DesignSpec
+from .scores import INTERVAL_SAMPLES, Evaluation, _intervals, _summarise
+from .spec import DesignSpec
 
 RPM_POINTS = 9
 """Speeds of the grid over the window (both ends included) when a target is given as orders."""
@@ -51,34 +53,6 @@ EDGE_CUT = 1.05
 target frequency and does not follow a band still open there (every checked interval ends
 at or below the highest target, so its coverage does not depend on what lies above)."""
 
-INTERVAL_SAMPLES = 5
-"""Frequencies at which the attenuation over a target interval is sampled."""
-
-
-@dataclass(frozen=True)
-class Design:
-    """One candidate: the insert's section and length, the cell length (m), the material."""
-
-    insert_outer_diameter: float
-    insert_inner_diameter: float
-    insert_length: float
-    cell_length: float
-    insert_material: str = "steel"
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        for v in VARIABLES:
-            d[v] = float(d[v])
-        return d
-
-    @classmethod
-    def from_vector(cls, spec: DesignSpec, x, material: str) -> Design:
-        """From the optimiser's vector of the free variables (the fixed ones from spec)."""
-        values = {v: spec.bounds[v][0] for v in VARIABLES}
-        for v, xi in zip(spec.free, x, strict=True):
-            values[v] = float(xi)
-        return cls(**values, insert_material=material)
-
 
 def pipe_section(spec: DesignSpec) -> Section:
     return Section.hollow_circle(spec.pipe.outer_diameter, spec.pipe.inner_diameter)
@@ -88,12 +62,23 @@ def insert_section(design: Design) -> Section:
     return Section.hollow_circle(design.insert_outer_diameter, design.insert_inner_diameter)
 
 
-def added_mass_per_m(spec: DesignSpec, design: Design) -> float:
-    """Mass the inserts add to the string per metre (kg/m): (rho_i A_i - rho_p A_p) L_i / L."""
+def added_mass_per_m(spec: DesignSpec, design: Design, section: Section | None = None) -> float:
+    """Mass the inserts add to the string per metre (kg/m): (rho_i A_i - rho_p A_p) L_i / L.
+    ``section``: the design's insert section when the caller has it already."""
     rho_p = design_material(spec.pipe.material).density
     rho_i = design_material(design.insert_material).density
-    extra = rho_i * insert_section(design).area - rho_p * pipe_section(spec).area
+    ins = insert_section(design) if section is None else section
+    extra = rho_i * ins.area - rho_p * _pipe_area(spec.pipe)
     return float(extra * design.insert_length / design.cell_length)
+
+
+_PIPE_AREA: dict = {}
+
+
+def _pipe_area(pipe) -> float:
+    if pipe not in _PIPE_AREA:
+        _PIPE_AREA[pipe] = Section.hollow_circle(pipe.outer_diameter, pipe.inner_diameter).area
+    return _PIPE_AREA[pipe]
 
 
 def build_cell(
@@ -138,87 +123,6 @@ def rpm_grid(spec: DesignSpec, points: int | None = None) -> np.ndarray:
     return np.array([lo]) if lo == hi else np.linspace(lo, hi, points)
 
 
-@dataclass(frozen=True)
-class Check:
-    """One target interval at one speed, family and whirl."""
-
-    target: int
-    family: str
-    whirl: str | None
-    rpm: float
-    lower_hz: float
-    upper_hz: float
-    covered: bool
-    score: float
-    """dB per cell (>= 0) when covered; otherwise minus the uncovered fraction of the interval
-    (-1 when no band overlaps it, down to -2 with the distance to the nearest band)."""
-
-
-@dataclass(frozen=True)
-class Evaluation:
-    """A design's worst case over the grid.
-
-    Attributes
-    ----------
-    design : Design
-    added_mass_kg_per_m : float
-    score : float
-        The smallest :attr:`Check.score`: the worst-case attenuation in dB/cell when every
-        target is covered, else minus the largest uncovered fraction of a target interval.
-    target_scores : tuple of float
-        The same per target.
-    limiting : Check
-        Where the worst case occurs.
-    feasible : bool
-        Every target covered with at least the minimum attenuation.
-    stop_bands : tuple of dict
-        {"family", "whirl", "rpm", "lower_hz", "upper_hz"} of every band below fmax at every
-        grid speed.
-    """
-
-    design: Design
-    added_mass_kg_per_m: float
-    score: float
-    target_scores: tuple[float, ...]
-    limiting: Check
-    feasible: bool
-    stop_bands: tuple[dict, ...] = field(repr=False)
-
-    @property
-    def worst_attenuation_db_per_cell(self) -> float:
-        """The worst-case attenuation in dB per cell (0 when some target propagates)."""
-        return max(self.score, 0.0)
-
-
-def _intervals(spec: DesignSpec, grid: np.ndarray, i: int) -> list[tuple[int, float, float]]:
-    """(target index, lower, upper) of every target interval to check at grid speed i."""
-    r_a = grid[max(i - 1, 0)]
-    r_b = grid[min(i + 1, grid.size - 1)]
-    out = []
-    for j, t in enumerate(spec.targets):
-        if t.is_band:
-            out.append((j, t.lower_hz, t.upper_hz))
-        else:
-            out += [(j, k * r_a / 60.0, k * r_b / 60.0) for k in t.orders]
-    return out
-
-
-def _score(edges: np.ndarray, lo: float, hi: float, att: np.ndarray) -> tuple[bool, float]:
-    inside = (edges[:, 0] < lo) & (edges[:, 1] > hi) if edges.size else np.zeros(0, bool)
-    if inside.any():
-        return True, float(DB_PER_NEPER * att.min())
-    width = hi - lo
-    overlap = (np.minimum(edges[:, 1], hi) - np.maximum(edges[:, 0], lo)).clip(0.0)
-    if edges.size and overlap.max() > 0.0 and width > 0.0:
-        return False, -(1.0 - float(overlap.max()) / width)
-    # no overlap at all: -1 minus the relative distance to the nearest band (down to -2), so
-    # that the optimiser still sees which way to go
-    if not edges.size:
-        return False, -2.0
-    gap = np.maximum(edges[:, 0] - hi, lo - edges[:, 1]).clip(0.0).min()
-    return False, -1.0 - min(float(gap / hi), 1.0)
-
-
 def evaluate(
     spec: DesignSpec, design: Design, rpm_points: int | None = None, grid: np.ndarray | None = None
 ) -> Evaluation:
@@ -249,13 +153,14 @@ def evaluate(
     return replace(ev, stop_bands=bands)
 
 
-def design_segments(spec: DesignSpec, design: Design) -> tuple:
+def design_segments(spec: DesignSpec, design: Design, section: Section | None = None) -> tuple:
     """The exact kernel's (pipe, insert) segments of a design's cell (the order of
-    :func:`build_cell`)."""
+    :func:`build_cell`); ``section``: the insert's, when the caller has it already."""
     imat = design_material(design.insert_material)
+    ins = insert_section(design) if section is None else section
     return (
         replace(_pipe_waves(spec.pipe), length=design.cell_length - design.insert_length),
-        kernel.segment_waves(design.insert_length, insert_section(design), imat),
+        kernel.segment_waves(design.insert_length, ins, imat),
     )
 
 
@@ -291,84 +196,70 @@ def evaluate_many(
     The lateral family is solved at every grid speed and whirl direction, axial and
     torsional waves (which do not feel the spin) once per design. Bands are clipped at
     :data:`EDGE_CUT` times the highest target frequency, so ``stop_bands`` of these
-    evaluations may end there (:func:`evaluate` lists true edges). A design's result
-    depends only on the designs of its call (the batch shares a frequency grid), so callers
-    that need reproducible bits pass fixed groups (the optimiser does).
+    evaluations may end there (:func:`evaluate` lists true edges). On the compiled path
+    (numba, a double-safe cell) a design's result depends on that design alone; on the
+    NumPy path the designs of one call share a frequency grid, so it depends on its
+    companions in the last bits, and callers that need reproducible bits pass fixed groups
+    (the optimiser does).
     """
     grid = rpm_grid(spec, rpm_points) if grid is None else np.asarray(grid, dtype=float)
     designs = list(designs)
     if not kernel.batch_supported():
         return [_evaluate_fe(spec, d, grid) for d in designs]
-    s = np.linspace(0.0, 1.0, INTERVAL_SAMPLES)
-    ivs = [_intervals(spec, grid, i) for i in range(grid.size)]
-    hz_at = [np.concatenate([lo + (hi - lo) * s for _, lo, hi in iv]) for iv in ivs]
-    probs, hz = [], []
+    ivs, template, rod_parts = _plan(spec, grid)
+    probs, hz, masses = [], [], []
     for d in designs:
-        segs = design_segments(spec, d)
-        for family in spec.families:
-            if family != "lateral":
-                probs.append((segs, family, 0.0))
-                hz.append(np.concatenate(hz_at))
-                continue
-            for i, rpm in enumerate(grid):
-                for whirl in whirls(family, float(rpm)):
-                    probs.append((segs, family, _spin(family, whirl, float(rpm))))
-                    hz.append(hz_at[i])
+        ins = insert_section(d)
+        masses.append(added_mass_per_m(spec, d, ins))
+        segs = design_segments(spec, d, ins)
+        for family, spin, f, _i, _whirl in template:
+            probs.append((segs, family, spin))
+            hz.append(f)
     cut = EDGE_CUT * max(spec.fmax_hz(), 1e-6)
     res = iter(kernel.batch(probs, hz, spec.tension, cut, MIN_WIDTH_HZ))
     out = []
-    n_iv = [len(iv) for iv in ivs]
-    for d in designs:
+    for d, mass in zip(designs, masses, strict=True):
         per: list[tuple[str, int, str | None, np.ndarray, np.ndarray]] = []
-        for family in spec.families:
-            if family != "lateral":
-                edges, att = next(res)
-                parts = np.split(att, np.cumsum([n * INTERVAL_SAMPLES for n in n_iv])[:-1])
-                per += [(family, i, None, edges, parts[i]) for i in range(grid.size)]
-                continue
-            for i, rpm in enumerate(grid):
-                for whirl in whirls(family, float(rpm)):
-                    edges, att = next(res)
-                    per.append((family, i, whirl, edges, att))
-        out.append(_summarise(spec, d, grid, ivs, per))
+        for family, _, _, i, whirl in template:
+            edges, att = next(res)
+            if i >= 0:
+                per.append((family, i, whirl, edges, att))
+            else:  # a rod family: solved once, checked at every grid speed
+                per += [(family, k, None, edges, att[a:b]) for k, (a, b) in enumerate(rod_parts)]
+        out.append(_summarise(spec, d, grid, ivs, per, mass))
     return out
 
 
-def _summarise(spec, design, grid, ivs, per) -> Evaluation:
-    """An :class:`Evaluation` from (family, grid index, whirl, edges, attenuation) tuples in
-    the order family, speed, whirl."""
-    checks: list[Check] = []
-    bands: list[dict] = []
-    for family, i, whirl, edges, att in per:
-        rpm = float(grid[i])
-        edges = np.asarray(edges, dtype=float).reshape(-1, 2)
-        bands += [
-            {
-                "family": family,
-                "whirl": whirl,
-                "rpm": rpm,
-                "lower_hz": float(a),
-                "upper_hz": float(b),
-            }
-            for a, b in edges
-        ]
-        att = np.asarray(att, dtype=float).reshape(len(ivs[i]), INTERVAL_SAMPLES)
-        for (j, lo, hi), a in zip(ivs[i], att, strict=True):
-            covered, sc = _score(edges, lo, hi, a)
-            checks.append(Check(j, family, whirl, rpm, lo, hi, covered, sc))
-    per_target = tuple(
-        min(c.score for c in checks if c.target == j) for j in range(len(spec.targets))
-    )
-    limiting = min(checks, key=lambda c: c.score)
-    return Evaluation(
-        design,
-        added_mass_per_m(spec, design),
-        limiting.score,
-        per_target,
-        limiting,
-        limiting.score >= spec.min_attenuation_db_per_cell,
-        tuple(bands),
-    )
+_PLANS: dict = {}
+
+
+def _plan(spec: DesignSpec, grid: np.ndarray):
+    """What every design of ``spec`` on ``grid`` is checked at, computed once per (targets,
+    families, grid): the intervals of each grid speed, the wave problems of one design as
+    (family, spin rad/s, attenuation frequencies Hz, grid index or -1 for a rod family,
+    whirl), and each grid speed's slice of a rod family's frequencies."""
+    key = (spec.targets, spec.families, grid.tobytes())
+    if key not in _PLANS:
+        s = np.linspace(0.0, 1.0, INTERVAL_SAMPLES)
+        ivs = [_intervals(spec, grid, i) for i in range(grid.size)]
+        hz_at = [np.concatenate([lo + (hi - lo) * s for _, lo, hi in iv]) for iv in ivs]
+        rods_hz = np.concatenate(hz_at)
+        ends = np.cumsum([f.size for f in hz_at]).tolist()
+        rod_parts = list(zip([0, *ends[:-1]], ends, strict=True))
+        template: list[tuple[str, float, np.ndarray, int, str | None]] = []
+        for family in spec.families:
+            if family != "lateral":
+                template.append((family, 0.0, rods_hz, -1, None))
+                continue
+            for i, rpm in enumerate(grid):
+                for whirl in whirls(family, float(rpm)):
+                    template.append((family, _spin(family, whirl, float(rpm)), hz_at[i], i, whirl))
+        for f in [rods_hz, *hz_at]:
+            f.flags.writeable = False
+        if len(_PLANS) > 64:
+            _PLANS.clear()
+        _PLANS[key] = (ivs, template, rod_parts)
+    return _PLANS[key]
 
 
 def _evaluate_fe(spec: DesignSpec, design: Design, grid: np.ndarray) -> Evaluation:
@@ -385,4 +276,4 @@ def _evaluate_fe(spec: DesignSpec, design: Design, grid: np.ndarray) -> Evaluati
             spin = float(rpm) if family == "lateral" else 0.0
             for whirl, (edges, att) in bands_and_attenuation(cell, spin, family, fmax, hz).items():
                 per.append((family, i, whirl, edges, att))
-    return _summarise(spec, design, grid, ivs, per)
+    return _summarise(spec, design, grid, ivs, per, added_mass_per_m(spec, design))

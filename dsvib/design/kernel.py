@@ -135,21 +135,28 @@ def batch(
     """
     out: list[Any] = [None] * len(problems)
     groups: dict[tuple[bool, int, Any], list[int]] = {}
-    dtypes: dict[int, Any] = {}
+    # the compiled path, one cell (and within it lateral / rods) at a time
+    compiled: dict[tuple[int, bool], list[int]] = {}
+    seen: dict[int, tuple[Any, bool]] = {}
     for i, (segs, family, _) in enumerate(problems):
-        if id(segs) not in dtypes:
-            dtypes[id(segs)] = _dtype_of(segs)
-        groups.setdefault((family == "lateral", len(segs), dtypes[id(segs)]), []).append(i)
+        if id(segs) not in seen:
+            dtype = _dtype_of(segs)
+            seen[id(segs)] = (dtype, _fast.usable(segs, dtype))
+        dtype, fast = seen[id(segs)]
+        lateral = family == "lateral"
+        if fast:
+            compiled.setdefault((id(segs), lateral), []).append(i)
+        else:
+            groups.setdefault((lateral, len(segs), dtype), []).append(i)
+    for sub in compiled.values():
+        for i, res in zip(
+            sub, _compiled(problems, sub, hz, tension, fmax_hz, min_width_hz, clip), strict=True
+        ):
+            out[i] = res
     k = _exact_kernel
     two_pi = 2.0 * math.pi
     for (lateral, _n, dtype), idx in groups.items():
         cells = [problems[i][0] for i in idx]
-        if len({id(c) for c in cells}) == 1 and _fast.usable(cells[0], dtype):
-            for i, res in zip(
-                idx, _compiled(problems, idx, hz, tension, fmax_hz, min_width_hz, clip), strict=True
-            ):
-                out[i] = res
-            continue
         if lateral:
             names = _exact_segments.SegmentStack.FIELDS
             arrays = {n: np.array([[getattr(s, n) for s in c] for c in cells]).T for n in names}
@@ -187,22 +194,22 @@ def batch(
 
 
 def _compiled(problems, idx, hz, tension, fmax_hz, min_width_hz, clip):
-    """:func:`batch` of the problems ``idx`` of one design on the compiled path of the exact
+    """:func:`batch` of the problems ``idx`` of one cell on the compiled path of the exact
     kernel (``dsvib.periodic.exact.fast``: the same edge search, float64, no NumPy per-call
-    overhead): (edges Hz, attenuation) of each."""
+    overhead): (edges Hz, attenuation) of each. The problems share one frequency grid (as
+    a batch does on the NumPy path), so a design's result depends on that design alone."""
     two_pi = 2.0 * math.pi
-    segs = problems[idx[0]][0]
-    keys = [(problems[i][1], None) for i in idx]
-    spins = [problems[i][2] for i in idx]
-    per, _open = _fast.band_edges(
-        segs, keys, spins, tension, two_pi * fmax_hz, two_pi * min_width_hz, clip
+    freqs = [hz[i] for i in idx]
+    om = two_pi * (np.concatenate(freqs) if len(freqs) > 1 else np.asarray(freqs[0], float))
+    edges, alpha = _fast.problems(
+        problems[idx[0]][0],
+        [problems[i][1] for i in idx],
+        [problems[i][2] for i in idx],
+        tension,
+        two_pi * fmax_hz,
+        two_pi * min_width_hz,
+        clip,
+        [f.size for f in freqs],
+        om,
     )
-    sizes = [np.size(hz[i]) for i in idx]
-    if not sum(sizes):
-        return [(e / two_pi, np.zeros(0)) for e in per]
-    om = two_pi * np.concatenate([np.asarray(hz[i], dtype=float).ravel() for i in idx])
-    which = np.repeat(np.arange(len(idx)), sizes)
-    alpha = np.split(
-        _fast.attenuation(segs, keys, spins, tension, which, om), np.cumsum(sizes)[:-1]
-    )
-    return [(e / two_pi, a) for e, a in zip(per, alpha, strict=True)]
+    return list(zip(edges, alpha, strict=True))

@@ -20,9 +20,11 @@ from dataclasses import replace
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
-from .evaluate import Design, Evaluation, added_mass_per_m, evaluate, evaluate_many
+from .candidate import Design
+from .evaluate import added_mass_per_m, evaluate, evaluate_many
 from .pareto import pareto_front
 from .result import DesignResult
+from .scores import Evaluation
 from .spec import VARIABLES, DesignSpec, load_design
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .evaluate import Evaluation
+from .scores import Evaluation
 
 
 def pareto_front(evaluations, max_points: int = 25) -> tuple[Evaluation, ...]:

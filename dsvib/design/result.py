@@ -6,9 +6,11 @@ from dataclasses import dataclass, field
 
 from ..io import loads as load_model_text
 from ..io import toml_dumps
-from .evaluate import Design, Evaluation, build_cell, insert_section, pipe_section
+from .candidate import Design
+from .evaluate import build_cell, insert_section, pipe_section
 from .kernel import mesh_elements
 from .materials import design_material
+from .scores import Evaluation
 from .spec import DesignSpec
 
 

@@ -17,16 +17,10 @@ import numpy as np
 
 from ..periodic.results import MIN_WIDTH_HZ
 from . import kernel
-from .evaluate import (
-    INTERVAL_SAMPLES,
-    Design,
-    _score,
-    _spin,
-    added_mass_per_m,
-    build_cell,
-    design_segments,
-)
+from .candidate import Design
+from .evaluate import _spin, added_mass_per_m, build_cell, design_segments
 from .kernel import bands_and_attenuation, whirls
+from .scores import INTERVAL_SAMPLES, _score
 from .spec import VARIABLES, DesignSpec, load_design
 
 COLUMNS = (

@@ -1,5 +1,5 @@
-"""The compiled path of the exact kernel (numba, float64; the ``fast`` extra), with the
-NumPy path as fall-back.
+"""The compiled path of the exact kernel (numba, float64), with the NumPy path as
+fall-back and reference.
 
 :func:`usable` says whether a cell may take it: numba importable (:data:`AVAILABLE`), the
 cell double-safe by :func:`.precision.waves_precision` (the lab cell is not: its insert
@@ -10,14 +10,24 @@ and no Timoshenko segment. :func:`band_edges` then returns the same edges as
 
 from __future__ import annotations
 
+import math
+import warnings
+
 import numpy as np
 
 from . import kernel as _kernel
 
-try:  # numba is optional: without it everything runs on the NumPy path
+try:  # numba is a dependency; should it fail to import, everything runs on the NumPy path
     from . import jit_edges as _jit
-except ImportError:  # pragma: no cover - exercised by monkeypatching AVAILABLE
+except ImportError as exc:  # pragma: no cover - exercised by monkeypatching AVAILABLE
     _jit = None  # type: ignore[assignment]
+    warnings.warn(
+        f"numba could not be imported ({exc}); dsvib's exact kernel runs on its NumPy path "
+        "alone: about 10x slower per cell, and a short optimisation may end on a slightly "
+        "different design (the edges differ by about 1e-10). Reinstall numba to fix this.",
+        RuntimeWarning,
+        stacklevel=2,
+    )
 
 AVAILABLE = _jit is not None
 """True when numba imports (tests set it False to check the fall-back)."""
@@ -51,19 +61,19 @@ def rod_props(segs, family: str) -> np.ndarray:
             if family == "axial"
             else (s.torsional_stiffness, s.torsional_inertia)
         )
-        rows.append([s.length, np.sqrt(m / k), np.sqrt(k * m), 0.0, 0.0])
+        rows.append([s.length, math.sqrt(m / k), math.sqrt(k * m), 0.0, 0.0])
     return np.array(rows, dtype=float)
 
 
 def _props(segs, keys):
     if _jit is None:
-        raise RuntimeError("the compiled exact kernel needs numba (pip install dsvib[fast])")
+        raise RuntimeError("the compiled exact kernel needs numba (pip install numba)")
     lateral = keys[0][0] == "lateral"
     if any((f == "lateral") != lateral for f, _ in keys):
         raise ValueError("keys must be all lateral or all rods (axial, torsional) in one call")
     if lateral:
         one = lateral_props(segs)
-        return True, np.ascontiguousarray(np.broadcast_to(one, (len(keys), *one.shape)))
+        return True, np.repeat(one[None], len(keys), axis=0)
     return False, np.stack([rod_props(segs, f) for f, _ in keys])
 
 
@@ -81,6 +91,40 @@ def attenuation(segs, keys, spins, tension: float, which, omega) -> np.ndarray:
         np.asarray(which, dtype=np.int64),
         np.asarray(omega, dtype=float),
         float(_kernel.OMEGA_FLOOR),
+    )
+
+
+def problems(segs, families, spins, tension: float, om_max, min_width, clip, sizes, omega):
+    """:func:`band_edges` and :func:`attenuation` of one batch of one cell in one compiled
+    call: ``families`` (all lateral or all rods) and ``spins`` one per problem; ``omega``
+    (rad/s) the attenuation frequencies of every problem in turn, ``sizes`` how many are
+    each one's. Returns (edges, alphas): lists of (m, 2) arrays in **Hz** and of the
+    attenuations (nepers per cell), one per problem."""
+    lateral, props = _props(segs, [(f, None) for f in families])
+    assert _jit is not None
+    e, alpha, status = _jit.cell_problems(
+        lateral,
+        props,
+        np.asarray(spins, dtype=float),
+        float(tension),
+        float(om_max),
+        float(min_width),
+        bool(clip),
+        float(_kernel.POINTS_PER_PI),
+        int(_kernel.MIN_POINTS),
+        np.asarray(sizes, dtype=np.int64),
+        np.asarray(omega, dtype=float),
+        float(_kernel.OMEGA_FLOOR),
+    )
+    if status:
+        _too_far(om_max)
+    return e, alpha
+
+
+def _too_far(om_max):
+    raise ValueError(
+        "a stop band that starts below fmax_hz does not close below "
+        f"{100.0 * om_max / (2 * np.pi):.4g} Hz"
     )
 
 
@@ -113,8 +157,5 @@ def band_edges(
         int(_kernel.MIN_POINTS),
     )
     if status:
-        raise ValueError(
-            "a stop band that starts below fmax_hz does not close below "
-            f"{100.0 * om_max / (2 * np.pi):.4g} Hz"
-        )
+        _too_far(om_max)
     return list(e), list(op)

@@ -260,3 +260,31 @@ def attenuation(lateral, props, spins, tension, which, omega, floor):
         p = which[j]
         out[j] = least_attenuation(lateral, props[p], w, spins[p], tension)
     return out
+
+
+@compiled
+def cell_problems(
+    lateral, props, spins, tension, om_max, min_width, clip, ppp, min_points, sizes, omega, floor
+):
+    """:func:`cell_edges` and :func:`attenuation` of one batch in one call (the design
+    kernel's inner loop), in Hz: ``omega`` the attenuation frequencies (rad/s) of every
+    problem in turn, ``sizes[p]`` of them problem p's. Returns (edges (m, 2) Hz, alpha
+    (nepers/cell)) lists, one entry per problem, and the status of :func:`cell_edges`."""
+    e, _op, status = cell_edges(
+        lateral, props, spins, tension, om_max, min_width, clip, ppp, min_points
+    )
+    which = np.empty(omega.size, dtype=np.int64)
+    start = 0
+    for p in range(sizes.size):
+        which[start : start + sizes[p]] = p
+        start += sizes[p]
+    alpha = attenuation(lateral, props, spins, tension, which, omega, floor)
+    two_pi = 2.0 * np.pi
+    edges_hz = []
+    alphas = []
+    start = 0
+    for p in range(sizes.size):
+        edges_hz.append(e[p] / two_pi)
+        alphas.append(alpha[start : start + sizes[p]].copy())
+        start += sizes[p]
+    return edges_hz, alphas, status

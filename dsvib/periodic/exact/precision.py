@@ -45,9 +45,12 @@ def waves_precision(segs, precision: str = "auto", rtol: float = SINGLE_DOUBLE_R
         return np.float64 if precision == "double" else EXTENDED
     ratio = 1.0
     for k, p in (("bending_stiffness", 3), ("axial_stiffness", 1), ("torsional_stiffness", 1)):
-        s = np.array([getattr(w, k) / w.length**p for w in segs])
-        ratio = max(ratio, float(s.max() / s.min()))
-    return np.float64 if np.finfo(float).eps * ratio <= rtol else EXTENDED
+        s = [getattr(w, k) / w.length**p for w in segs]  # a few segments: plain floats
+        ratio = max(ratio, max(s) / min(s))
+    return np.float64 if _EPS * ratio <= rtol else EXTENDED
+
+
+_EPS = float(np.finfo(float).eps)
 
 
 def precision_of(arrays, precision: str = "auto") -> np.ndarray:
