@@ -14,7 +14,6 @@ from dsvib.periodic.exact.cells import cell_waves
 from dsvib.periodic.exact.precision import waves_precision
 
 
-
 def test_numba_is_installed():
     """numba is a dependency of dsvib: without it every cell would silently take the slower
     NumPy path, so a missing numba fails here instead of skipping the tests below."""
