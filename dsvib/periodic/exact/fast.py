@@ -100,9 +100,22 @@ def problems(segs, families, spins, tension: float, om_max, min_width, clip, siz
     (rad/s) the attenuation frequencies of every problem in turn, ``sizes`` how many are
     each one's. Returns (edges, alphas): lists of (m, 2) arrays in **Hz** and of the
     attenuations (nepers per cell), one per problem."""
-    lateral, props = _props(segs, [(f, None) for f in families])
     assert _jit is not None
     e, alpha, status = _jit.cell_problems(
+        *_search(segs, [(f, None) for f in families], spins, tension, om_max, min_width, clip),
+        np.asarray(sizes, dtype=np.int64),
+        np.asarray(omega, dtype=float),
+        float(_kernel.OMEGA_FLOOR),
+    )
+    if status:
+        _too_far(om_max)
+    return e, alpha
+
+
+def _search(segs, keys, spins, tension, om_max, min_width, clip) -> tuple:
+    """The leading arguments of the compiled edge search (:func:`.jit_edges.cell_edges`)."""
+    lateral, props = _props(segs, keys)
+    return (
         lateral,
         props,
         np.asarray(spins, dtype=float),
@@ -112,13 +125,7 @@ def problems(segs, families, spins, tension: float, om_max, min_width, clip, siz
         bool(clip),
         float(_kernel.POINTS_PER_PI),
         int(_kernel.MIN_POINTS),
-        np.asarray(sizes, dtype=np.int64),
-        np.asarray(omega, dtype=float),
-        float(_kernel.OMEGA_FLOOR),
     )
-    if status:
-        _too_far(om_max)
-    return e, alpha
 
 
 def _too_far(om_max):
@@ -143,19 +150,8 @@ def band_edges(
     Returns ``(edges, open)``: lists of (m, 2) arrays and (m,) flags, one per problem, as
     :func:`.kernel.edges_flat` split by problem. Raises ValueError where that does (a band
     starting below om_max that does not close below 100 om_max)."""
-    lateral, props = _props(segs, keys)
     assert _jit is not None
-    e, op, status = _jit.cell_edges(
-        lateral,
-        props,
-        np.asarray(spins, dtype=float),
-        float(tension),
-        float(om_max),
-        float(min_width),
-        bool(clip),
-        float(_kernel.POINTS_PER_PI),
-        int(_kernel.MIN_POINTS),
-    )
+    e, op, status = _jit.cell_edges(*_search(segs, keys, spins, tension, om_max, min_width, clip))
     if status:
         _too_far(om_max)
     return list(e), list(op)
