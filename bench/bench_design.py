@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import time
@@ -69,7 +70,7 @@ def main(argv=None) -> int:
         default=10_000,
         help="evaluations of the optimisation (default 1e4)",
     )
-    parser.add_argument("--designs", type=int, default=512, help="designs in the sweep (512)")
+    parser.add_argument("--designs", type=int, default=4096, help="designs in the sweep (4096)")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--json", type=Path, default=os.environ.get("DSVIB_BENCH_JSON"))
     parser.add_argument(
@@ -235,13 +236,15 @@ def main(argv=None) -> int:
         )
 
     # sweep throughput ------------------------------------------------------------------
-    designs = design_grid(spec, 8)[: args.designs]
+    points = max(2, math.ceil(args.designs ** (1.0 / len(spec.free)) - 1e-9))
+    designs = design_grid(spec, points)[: args.designs]
     rpm = [60.0, 120.0, 180.0]
     serial_rate, serial = _sweep_rate(
         lambda: sweep(spec, designs, rpm, progress=False), len(designs)
     )
     with ProcessPoolExecutor(max_workers=2) as pool:
-        sweep(spec, designs[:2], rpm, executor=pool, progress=False)  # start the workers
+        # start the workers and load the compiled kernel in each (several one-design tasks)
+        sweep(spec, designs[:8], rpm, executor=pool, chunksize=1, progress=False)
         pool_rate, pooled = _sweep_rate(
             lambda: sweep(spec, designs, rpm, executor=pool, progress=False), len(designs)
         )
@@ -256,7 +259,7 @@ def main(argv=None) -> int:
             ) as cluster,
             Client(cluster) as client,
         ):
-            sweep(spec, designs[:2], rpm, executor=client, progress=False)
+            sweep(spec, designs[:8], rpm, executor=client, chunksize=1, progress=False)
             dask_rate, dasked = _sweep_rate(
                 lambda: sweep(spec, designs, rpm, executor=client, progress=False), len(designs)
             )

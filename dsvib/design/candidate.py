@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 from .spec import VARIABLES, DesignSpec
 
@@ -18,9 +18,9 @@ class Design:
     insert_material: str = "steel"
 
     def to_dict(self) -> dict:
-        d = asdict(self)
-        for v in VARIABLES:
-            d[v] = float(d[v])
+        """The design's fields (metres as floats, the material's name)."""
+        d = {v: float(getattr(self, v)) for v in VARIABLES}
+        d["insert_material"] = self.insert_material
         return d
 
     @classmethod

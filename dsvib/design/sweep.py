@@ -18,7 +18,7 @@ import numpy as np
 from ..periodic.results import MIN_WIDTH_HZ
 from . import kernel
 from .candidate import Design
-from .evaluate import _spin, added_mass_per_m, build_cell, design_segments
+from .evaluate import _spin, added_mass_per_m, build_cell, design_segments, insert_section
 from .kernel import bands_and_attenuation, whirls
 from .scores import INTERVAL_SAMPLES, _score
 from .spec import VARIABLES, DesignSpec, load_design
@@ -52,13 +52,14 @@ def _intervals_at(spec: DesignSpec, rpm: float) -> list[tuple[float, float]]:
 
 
 def _row(spec, index, design, mass, rpm, family, whirl, edges, att, ivs) -> dict:
+    """One row; ``design`` a :class:`Design` or its :meth:`Design.to_dict`."""
     edges = np.asarray(edges, dtype=float).reshape(-1, 2)
     att = np.asarray(att, dtype=float).reshape(len(ivs), INTERVAL_SAMPLES)
     scores = [_score(edges, lo, hi, a) for (lo, hi), a in zip(ivs, att, strict=True)]
     worst = min(sc for _, sc in scores)
     return {
         "design": index,
-        **design.to_dict(),
+        **(design if isinstance(design, dict) else design.to_dict()),
         "added_mass_kg_per_m": mass,
         "rpm": float(rpm),
         "family": family,
@@ -94,8 +95,12 @@ def _rows_batched(spec: DesignSpec, start: int, designs, rpms) -> list[dict]:
     ivs = [_intervals_at(spec, rpm) for rpm in rpms]
     hz_at = [np.concatenate([lo + (hi - lo) * s for lo, hi in iv]) for iv in ivs]
     probs, hz, keys = [], [], []
+    masses, fields = [], []
     for i, d in enumerate(designs):
-        segs = design_segments(spec, d)
+        ins = insert_section(d)
+        masses.append(added_mass_per_m(spec, d, ins))
+        fields.append(d.to_dict())
+        segs = design_segments(spec, d, ins)
         for r, rpm in enumerate(rpms):
             for family in spec.families:
                 spin = float(rpm) if family == "lateral" else 0.0
@@ -104,9 +109,8 @@ def _rows_batched(spec: DesignSpec, start: int, designs, rpms) -> list[dict]:
                     hz.append(hz_at[r])
                     keys.append((i, r, family, whirl))
     res = kernel.batch(probs, hz, spec.tension, spec.fmax_hz(), MIN_WIDTH_HZ, clip=False)
-    masses = [added_mass_per_m(spec, d) for d in designs]
     return [
-        _row(spec, start + i, designs[i], masses[i], rpms[r], f, w, edges, att, ivs[r])
+        _row(spec, start + i, fields[i], masses[i], rpms[r], f, w, edges, att, ivs[r])
         for (i, r, f, w), (edges, att) in zip(keys, res, strict=True)
     ]
 
