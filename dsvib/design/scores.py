@@ -110,7 +110,6 @@ def _score(edges, lo: float, hi: float, att) -> tuple[bool, float]:
 def _summarise(spec, design, grid, ivs, per, mass: float) -> Evaluation:
     """An :class:`Evaluation` from (family, grid index, whirl, edges, attenuation) tuples in
     the order family, speed, whirl; ``mass`` the design's added mass (kg/m)."""
-    checks: list[Check] = []
     bands: list[dict] = []
     n_targets = len(spec.targets)
     per_target = [np.inf] * n_targets
@@ -126,11 +125,9 @@ def _summarise(spec, design, grid, ivs, per, mass: float) -> Evaluation:
         for k, (j, lo, hi) in enumerate(ivs[i]):
             a = samples[k * INTERVAL_SAMPLES : (k + 1) * INTERVAL_SAMPLES]
             covered, sc = _score(pairs, lo, hi, a)
-            check = Check(j, family, whirl, rpm, lo, hi, covered, sc)
-            checks.append(check)
             per_target[j] = min(per_target[j], sc)
             if limiting is None or sc < limiting.score:
-                limiting = check
+                limiting = Check(j, family, whirl, rpm, lo, hi, covered, sc)
     assert limiting is not None
     return Evaluation(
         design,
