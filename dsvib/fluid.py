@@ -100,8 +100,26 @@ class Fluid:
             )
 
 
+def _fluid(fluid) -> Fluid | None:
+    if fluid is not None and not isinstance(fluid, Fluid):
+        raise TypeError(f"fluid must be a Fluid or None, got {type(fluid).__name__}")
+    return fluid
+
+
+def _material(material) -> Material:
+    if not isinstance(material, Material):
+        raise TypeError(f"material must be a Material, got {type(material).__name__}")
+    return material
+
+
+def _section(section) -> Section:
+    if not isinstance(section, Section):
+        raise TypeError(f"section must be a Section, got {type(section).__name__}")
+    return section
+
+
 def _outer_diameter(section: Section) -> float:
-    if section.outer_diameter is None:
+    if _section(section).outer_diameter is None:
         raise ValueError(
             "the fluid model needs a circular section (outer_diameter); this section has none"
         )
@@ -122,6 +140,9 @@ def outer_area(section: Section) -> float:
 
 def added_mass_coefficient(section: Section, fluid: Fluid) -> float:
     """C_a of the outside fluid: the override, else (D_h^2 + D_o^2) / (D_h^2 - D_o^2), else 1."""
+    if _fluid(fluid) is None:
+        raise TypeError("fluid must be a Fluid, got None")
+    _section(section)
     if fluid.added_mass_coefficient is not None:
         return fluid.added_mass_coefficient
     if fluid.hole_diameter is None:
@@ -138,10 +159,9 @@ def lateral_added_mass_per_length(section: Section, fluid: Fluid | None) -> floa
     rho_f A_bore when ``fluid.inside`` plus C_a rho_f pi D_o^2 / 4 when ``fluid.outside``;
     0 for ``fluid=None``.
     """
-    if fluid is None:
+    _section(section)
+    if _fluid(fluid) is None:
         return 0.0
-    if not isinstance(fluid, Fluid):
-        raise TypeError(f"fluid must be a Fluid or None, got {type(fluid).__name__}")
     m = 0.0
     if fluid.inside:
         m += fluid.density * bore_area(section)
@@ -156,11 +176,9 @@ def effective_mass_per_length(section: Section, material: Material, fluid: Fluid
     Equals rho_s A_s without fluid, and (rho_s - rho_f) A_s for a pipe full of and surrounded
     by the fluid. It may be negative (a light, sealed pipe floats).
     """
-    m = material.density * section.area
-    if fluid is None:
+    m = _material(material).density * _section(section).area
+    if _fluid(fluid) is None:
         return m
-    if not isinstance(fluid, Fluid):
-        raise TypeError(f"fluid must be a Fluid or None, got {type(fluid).__name__}")
     if fluid.inside:
         m += fluid.density * bore_area(section)
     if fluid.outside:
@@ -194,7 +212,8 @@ def check_fluid_on(fluid: Fluid | None, segments) -> None:
 
 def buoyancy_factor(material: Material, fluid: Fluid | None) -> float:
     """1 - rho_f / rho_s: buoyant over dry weight of a pipe full of and in the fluid."""
-    if fluid is None:
+    _material(material)
+    if _fluid(fluid) is None:
         return 1.0
     return 1.0 - fluid.density / material.density
 

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import checks as _checks
-from .fluid import Fluid, buoyancy_factor
-from .periodic import stop_bands
+from .fluid import WATER_DENSITY, Fluid, buoyancy_factor
+from .periodic import UnitCell, stop_bands
 
 
 @dataclass(frozen=True)
@@ -144,9 +144,18 @@ def bands_against_mud(
 ) -> MudBands:
     """Lateral stop bands of a dry ``cell`` (a :class:`~dsvib.periodic.UnitCell` without a fluid)
     and of the same cell in mud of each specific gravity (see the module notes)."""
+    if not isinstance(cell, UnitCell):
+        raise TypeError(f"cell must be a UnitCell, got {type(cell).__name__}")
     if cell.fluid is not None:
         raise ValueError("cell must be dry (fluid=None); the mud is put on by this function")
+    if isinstance(specific_gravities, str) or not hasattr(specific_gravities, "__iter__"):
+        raise TypeError(
+            "specific_gravities must be a sequence of numbers (> 0), got "
+            f"{type(specific_gravities).__name__}"
+        )
     sgs = [_checks.positive("specific_gravities", s) for s in specific_gravities]
+    if not isinstance(buoyant_tension, bool):
+        raise TypeError(f"buoyant_tension must be True or False, got {buoyant_tension!r}")
     rpm = _checks.real("rpm", rpm)
     fmax_hz = _checks.positive("fmax_hz", fmax_hz)
     densities = {s.material.density for s in cell.segments}
@@ -160,6 +169,16 @@ def bands_against_mud(
         sb = stop_bands(c, rpm, fmax_hz, families="lateral")
         return tuple((b.lower_hz, b.upper_hz) for b in sb)
 
+    if buoyant_tension and (cell.tension or cell.tension_end):
+        rho_s = cell.segments[0].material.density
+        heavy = [s for s in sgs if s * WATER_DENSITY > rho_s]
+        if heavy:
+            raise ValueError(
+                f"specific_gravities must be below the cell's material ({rho_s / WATER_DENSITY:g} "
+                f"SG) with buoyant_tension: in {heavy[0]:g} SG mud the pipe floats and its "
+                "scaled tension turns into compression; got "
+                f"{', '.join(f'{s:g}' for s in heavy)}"
+            )
     rows = [MudBandRow(None, lateral(cell))]
     for sg in sgs:
         fluid = Fluid.mud(sg, hole_diameter=hole_diameter)

@@ -43,9 +43,13 @@ class Stabilizer:
         )
         if self.stiffness is not None:
             object.__setattr__(self, "stiffness", _checks.non_negative("stiffness", self.stiffness))
+        if not isinstance(self.label, str):
+            raise TypeError(f"label must be a string, got {type(self.label).__name__}")
 
     def check_hole(self, fluid: Fluid | None) -> None:
         """ValueError when the blades do not fit in the hole of ``fluid`` (if it has one)."""
+        if fluid is not None and not isinstance(fluid, Fluid):
+            raise TypeError(f"fluid must be a Fluid or None, got {type(fluid).__name__}")
         if fluid is not None and fluid.hole_diameter is not None:
             if self.outer_diameter > fluid.hole_diameter:
                 raise ValueError(
@@ -78,6 +82,8 @@ def stabilizer_constraints(stabilizers, fluid: Fluid | None = None):
 
 def effective_tension(model: DrillString) -> np.ndarray:
     """Effective tension (N, tension positive) at every node: Lubinski's, with the fluid."""
+    if not isinstance(model, DrillString):
+        raise TypeError(f"model must be a DrillString, got {type(model).__name__}")
     f1, f2 = model.axial_force()
     return np.concatenate([f1, f2[-1:]])
 

@@ -25,6 +25,7 @@ from ..materials import STEEL
 from ..periodic import stop_bands
 from ..sections import Section
 from .candidate import Design
+from .drillpipe import check_insert
 from .evaluate import build_cell
 from .spec import DesignSpec
 
@@ -120,11 +121,37 @@ class DepthMap:
         return fig
 
 
+def _check_spec_design(spec, design) -> None:
+    if not isinstance(spec, DesignSpec):
+        raise TypeError(f"spec must be a DesignSpec, got {type(spec).__name__}")
+    check_insert(design, spec.pipe.outer_diameter, "design")
+
+
+def _check_bha(bha) -> tuple[float, float, float]:
+    """(outer diameter, inner diameter, length) of the BHA collar, checked (m)."""
+    try:
+        od, idia, length = bha
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"bha must be (outer diameter, inner diameter, length) in m, got {bha!r}"
+        ) from None
+    od = _checks.positive("bha outer diameter", od)
+    idia = _checks.non_negative("bha inner diameter", idia)
+    length = _checks.positive("bha length", length)
+    if idia >= od:
+        raise ValueError(
+            f"bha inner diameter must be smaller than its outer diameter ({od:g} m); got {idia:g} m"
+        )
+    return od, idia, length
+
+
 def string_at_depth(
     spec: DesignSpec, design: Design, depth: float, bha=BHA_COLLAR, fmax_hz: float = 20.0
 ):
     """The whole string at one depth: whole designed cells above the collar (top down)."""
-    od, idia, length = bha
+    od, idia, length = _check_bha(bha)
+    _check_spec_design(spec, design)
+    fmax_hz = _checks.positive("fmax_hz", fmax_hz)
     depth = _checks.positive("depth", depth)
     if depth <= length + design.cell_length:
         raise ValueError(
@@ -169,17 +196,33 @@ def depth_map(
     bha : (outer diameter, inner diameter, length) in m
         The bottom-hole assembly (default :data:`BHA_COLLAR`).
     """
-    depths = np.linspace(200.0, 5000.0, 10) if depths is None else np.asarray(depths, float)
+    _check_spec_design(spec, design)
+    bha = _check_bha(bha)
+    depths = np.linspace(200.0, 5000.0, 10) if depths is None else depths
     depths = _checks.finite_array("depths", depths, ndim=1)
+    if not depths.size:
+        raise ValueError("depths must hold at least one depth (m)")
+    if depths.size > 1 and not np.all(np.diff(depths) > 0.0):
+        raise ValueError("depths must be strictly increasing (m, no repeats)")
     count = _checks.positive_int("count", count)
+    if isinstance(orders, str) or not hasattr(orders, "__iter__"):
+        raise TypeError(f"orders must be a sequence of numbers, got {type(orders).__name__}")
+    orders = tuple(_checks.positive("orders", k) for k in orders)
+    if not orders:
+        raise ValueError("orders must hold at least one excitation order (> 0)")
     freqs = np.empty((depths.size, count))
     for i, d in enumerate(depths):
         m = modal_analysis(
             string_at_depth(spec, design, float(d), bha), count=count, families=("lateral",)
         )
         f = np.sort(m.frequencies_hz)[:count]
-        freqs[i] = np.pad(f, (0, count - f.size), constant_values=np.nan)
-    fmax = 1.2 * max(float(np.nanmax(freqs)), max(orders) * spec.rpm[1] / 60.0, spec.fmax_hz())
+        if f.size < count:
+            raise ValueError(
+                f"count must be <= {f.size}: the string at {d:g} m has only {f.size} lateral "
+                f"natural frequencies in its model; got {count}"
+            )
+        freqs[i] = f
+    fmax = 1.2 * max(float(np.max(freqs)), max(orders) * spec.rpm[1] / 60.0, spec.fmax_hz())
     sb = stop_bands(build_cell(spec, design, fmax), rpm=0.0, fmax_hz=fmax, families="lateral")
     lo, hi = spec.rpm
     return DepthMap(

@@ -29,8 +29,9 @@ from ..assembly import Segment
 from ..materials import STEEL
 from ..periodic import UnitCell
 from ..sections import Section
+from .candidate import Design
 from .kernel import mesh_elements
-from .materials import design_material
+from .materials import DESIGN_MATERIALS, design_material
 
 INCH = 0.0254
 RANGE_2_JOINT_LENGTH = 30.0 * 12.0 * INCH
@@ -51,6 +52,25 @@ class DrillPipe:
     grade: str
     connection: str
     joint_length: float = RANGE_2_JOINT_LENGTH
+
+    def __post_init__(self):
+        if not isinstance(self.name, str):
+            raise TypeError(f"name must be a string, got {type(self.name).__name__}")
+        for f in ("outer_diameter", "tool_joint_outer_diameter", "tool_joint_length"):
+            object.__setattr__(self, f, _checks.positive(f, getattr(self, f)))
+        for f in ("joint_length", "nominal_weight_lb_per_ft"):
+            object.__setattr__(self, f, _checks.positive(f, getattr(self, f)))
+        for f in ("inner_diameter", "tool_joint_inner_diameter"):
+            object.__setattr__(self, f, _checks.non_negative(f, getattr(self, f)))
+        for small, big, rel in (
+            ("inner_diameter", "outer_diameter", "smaller than"),
+            ("tool_joint_inner_diameter", "tool_joint_outer_diameter", "smaller than"),
+            ("outer_diameter", "tool_joint_outer_diameter", "no larger than"),
+            ("tool_joint_length", "joint_length", "shorter than"),
+        ):
+            a, b = getattr(self, small), getattr(self, big)
+            if a > b or (a == b and rel != "no larger than"):
+                raise ValueError(f"{small} must be {rel} {big} ({b:g} m); got {a:g} m")
 
     @property
     def pipe_section(self) -> Section:
@@ -113,6 +133,37 @@ def drill_pipe(name: str) -> DrillPipe:
     return DRILL_PIPES[name]
 
 
+def check_insert(
+    insert, pipe_outer_diameter: float, name: str = "design", cell: bool = True
+) -> None:
+    """TypeError/ValueError naming ``name.field`` unless ``insert`` is a
+    :class:`~dsvib.design.Design` whose insert fits on a pipe of this outer diameter (m):
+    finite sizes, 0 <= inner < outer diameter, outer >= the pipe's, 0 < insert length <
+    cell length (with ``cell``)."""
+    if not isinstance(insert, Design):
+        raise TypeError(f"{name} must be a dsvib.design.Design, got {type(insert).__name__}")
+    _checks.choice(f"{name}.insert_material", insert.insert_material, DESIGN_MATERIALS)
+    for f in ("insert_outer_diameter", "insert_length", *(("cell_length",) if cell else ())):
+        _checks.positive(f"{name}.{f}", getattr(insert, f))
+    di = _checks.non_negative(f"{name}.insert_inner_diameter", insert.insert_inner_diameter)
+    od = insert.insert_outer_diameter
+    if di >= od:
+        raise ValueError(
+            f"{name}.insert_inner_diameter must be smaller than {name}.insert_outer_diameter "
+            f"({od:g} m); got {di:g} m"
+        )
+    if od < pipe_outer_diameter:
+        raise ValueError(
+            f"{name}.insert_outer_diameter must be >= the pipe's outer diameter "
+            f"({pipe_outer_diameter:g} m); got {od:g} m"
+        )
+    if cell and insert.insert_length >= insert.cell_length:
+        raise ValueError(
+            f"{name}.insert_length must be shorter than {name}.cell_length "
+            f"({insert.cell_length:g} m); got {insert.insert_length:g} m"
+        )
+
+
 def joint_cell(
     pipe: DrillPipe | str, *, insert=None, tension: float = 0.0, fmax_hz: float = 100.0
 ) -> UnitCell:
@@ -130,6 +181,8 @@ def joint_cell(
         The mesh resolves this frequency (finite-element path).
     """
     pipe = drill_pipe(pipe) if isinstance(pipe, str) else pipe
+    if not isinstance(pipe, DrillPipe):
+        raise TypeError(f"pipe must be a DrillPipe or one of its names, got {type(pipe).__name__}")
     fmax_hz = _checks.positive("fmax_hz", fmax_hz)
     ps, ts = pipe.pipe_section, pipe.tool_joint_section
     body = pipe.joint_length - pipe.tool_joint_length
@@ -143,7 +196,8 @@ def joint_cell(
     if insert is None:
         segs = (seg(body, ps, STEEL, "pipe"), tj)
     else:
-        li = _checks.positive("insert.insert_length", insert.insert_length)
+        check_insert(insert, pipe.outer_diameter, "insert", cell=False)
+        li = insert.insert_length
         if li >= body:
             raise ValueError(
                 f"insert.insert_length must be shorter than the pipe body "

@@ -47,6 +47,7 @@ from ..periodic import (
     dispersion,
     stop_bands,
 )
+from ..periodic.exact.spin import check_spin, spin_limit_rpm
 from . import figures
 from .model import Design
 from .string_frf import exact_string_frf
@@ -198,6 +199,16 @@ def live_mesh(design: Design, per_wavelength: int = LIVE_ELEMENTS_PER_WAVELENGTH
     return design if n >= design.shaft_elements else design.with_(shaft_elements=n)
 
 
+def spin_limit(design: Design) -> float:
+    """The largest |rpm| the explorer computes for ``design`` (the exact kernel's limit,
+    :mod:`dsvib.periodic.exact.spin`): beyond it the bands cannot be guaranteed."""
+    mat, shaft, ins = design.material, design.shaft_section, design.insert_section
+    li, lc = design.insert_length, design.cell_length
+    ei = mat.youngs_modulus * min(shaft.second_moment_y, ins.second_moment_y)
+    mass = mat.density * (shaft.area * (lc - li) + ins.area * li)
+    return float(spin_limit_rpm(lc, ei, mass))
+
+
 def _frf_points(design: Design) -> tuple[float, float]:
     """Force at the lower end; response at the shaft node nearest a quarter cell below the
     top (positions in m)."""
@@ -257,6 +268,7 @@ def explore(
     if kl_points < 2 or hz_points < 2:
         raise ValueError("kl_points and hz_points must be integers >= 2")
     eta = _checks.non_negative("loss_factor", loss_factor)
+    check_spin(design.rpm, spin_limit(design))
     return _explore(design, family, kl_points, hz_points, eta, WAVE_METHOD)
 
 

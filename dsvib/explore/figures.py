@@ -13,6 +13,7 @@ import base64
 import numpy as np
 import plotly.graph_objects as go
 
+from .. import checks as _checks
 from ..plotting import STOP_BAND_FILL, stop_band_shapes, whirl_line
 
 __all__ = [
@@ -153,6 +154,8 @@ def exploration_figure(result, height: int = 480, frf_span_db: float = 160.0) ->
 def figure_dict(result, height: int = 480, frf_span_db: float = 160.0, typed: bool = True) -> dict:
     """The figure of :func:`exploration_figure` as a plain ``{"data", "layout"}`` dict (JSON
     ready with ``typed``; see :func:`trace_dicts`)."""
+    height = _checks.positive_int("height", height)
+    frf_span_db = _checks.positive("frf_span_db", frf_span_db)
     layout = figure_layout(result.design.fmax_hz, result.family, height)
     top = float(np.nanmax(result.frf_db))
     att = float(np.nanmax(np.concatenate([w.attenuation_db for w in result.attenuation])))

@@ -10,9 +10,11 @@ from __future__ import annotations
 import numpy as np
 import plotly.graph_objects as go
 
+from .. import checks as _checks
 from ..plotting import SliderStep, slider_figure
 from .compute import explore
 from .figures import figure_layout
+from .model import Design
 
 __all__ = ["sweep_figure"]
 
@@ -53,6 +55,11 @@ def sweep_figure(
     designs = list(designs)
     if not designs:
         raise ValueError("designs must contain at least one Design")
+    for i, d in enumerate(designs):
+        if not isinstance(d, Design):
+            raise TypeError(f"designs[{i}] must be a Design, got {type(d).__name__}")
+    frf_span_db = _checks.positive("frf_span_db", frf_span_db)
+    height = _checks.positive_int("height", height)
     fmax = {d.fmax_hz for d in designs}
     if len(fmax) != 1:
         raise ValueError(f"all designs must share fmax_hz; got {sorted(fmax)}")

@@ -16,6 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .. import checks as _checks
 from ..analysis import Damping, FRFResult
 from ..periodic.exact.receptance import chain_receptance
 from ..periodic.exact.segments import SegmentWaves
@@ -43,8 +44,11 @@ def exact_string_frf(
         As :func:`dsvib.frequency_response` returns it (``damping`` structural when
         ``loss_factor`` > 0).
     """
-    dof = _DOF_INDEX[family]
+    if not isinstance(design, Design):
+        raise TypeError(f"design must be a Design, got {type(design).__name__}")
+    dof = _DOF_INDEX[_checks.choice("family", family, tuple(_DOF_INDEX))]
     shaft_length = design.cell_length - design.insert_length
+    response_at = _checks.real("response_at", response_at)
     if not 0.0 < response_at <= shaft_length * (1 + 1e-12):
         raise ValueError(
             f"response_at must be in (0, {shaft_length:g}] m (the first shaft), got {response_at:g}"

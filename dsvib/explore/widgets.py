@@ -300,7 +300,12 @@ class ExplorerUI:
         for name, v in values.items():
             ctrl = self.controls[name]
             if name == "family":
+                _checks.choice("family", v, FAMILIES)
                 continue
+            if name == "cells":
+                _checks.positive_int(name, v)
+            else:
+                _checks.real(name, v)
             shown = 1e3 * v if name in MM_FIELDS else v
             if not (ctrl.min <= shown <= ctrl.max):
                 unit = " mm" if name in MM_FIELDS else ""

@@ -362,6 +362,8 @@ def as_cell(cell) -> UnitCell:
         return cell
     if isinstance(cell, Segment):
         return UnitCell((cell,))
+    if isinstance(cell, str | bytes):
+        raise TypeError(f"cell must be a UnitCell or a sequence of Segment, got {cell!r}")
     try:
         segs = tuple(cell)
     except TypeError:

@@ -37,6 +37,7 @@ from . import fast
 from .cells import cell_tension, cell_waves
 from .kernel import OMEGA_FLOOR, Problem, classify_t, edges
 from .precision import waves_precision
+from .spin import check_segments_spin
 
 
 def _problems(cell, rpm, families, beam, added, tension, whirl=WHIRLS, precision="extended"):
@@ -45,6 +46,7 @@ def _problems(cell, rpm, families, beam, added, tension, whirl=WHIRLS, precision
     cell = as_cell(cell)
     rpm = checks.real("rpm", rpm)
     segs = cell_waves(cell, beam, added)
+    check_segments_spin(segs, rpm)
     dt = waves_precision(segs, precision)
     force = cell_tension(cell, tension)
     spin = abs(rpm_to_rad_s(rpm))
@@ -128,6 +130,7 @@ def _compiled_edges_hz(cell, rpm, families, fmax_hz, beam, added, tension, min_w
     cell = as_cell(cell)
     rpm = checks.real("rpm", rpm)
     segs = cell_waves(cell, beam, added)
+    check_segments_spin(segs, rpm)
     if not fast.usable(segs, waves_precision(segs, precision)):
         return None
     force = cell_tension(cell, tension)

@@ -27,16 +27,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from ... import checks
+from ...materials import Material
 from ...units import hz_to_rad_s, rpm_to_rad_s
-from ..cell import FAMILIES, WHIRLS, as_cell
+from ..cell import FAMILIES, WHIRLS, UnitCell, as_cell
 from ..results import MIN_WIDTH_HZ
 from ..waves import DEFAULT_FMAX_HZ, EXTENDED, normalise_families
+from .batch_edges import BatchEdges, broadcast_named
 from .cells import cell_tension, cell_waves
 from .kernel import Problem, edges_flat
 from .precision import (
     precision_of,
 )
 from .segments import SegmentStack
+from .spin import check_spin, spin_limit_rpm
 
 CHUNK_PROBLEMS = 500
 """Problems (design x speed x whirl) searched together: larger batches spill out of the CPU
@@ -84,8 +87,8 @@ class SegmentArrays:
         if len(shape) != 2 or shape[0] < 1 or shape[1] < 1:
             raise ValueError(f"length must be an (N, n_segments) array, got shape {shape}")
         for name in _FIELDS:
-            a = checks.finite_array(name, np.asarray(getattr(self, name), dtype=float))
-            a = np.broadcast_to(a, shape).copy() if a.shape != shape else a
+            a = checks.finite_array(name, getattr(self, name))
+            a = broadcast_named(name, a, shape) if a.shape != shape else a
             if (a <= 0.0).any() if name in _POSITIVE else (a < 0.0).any():
                 sign = "> 0" if name in _POSITIVE else ">= 0"
                 raise ValueError(f"{name} must be {sign} everywhere, got a minimum of {a.min():g}")
@@ -93,8 +96,7 @@ class SegmentArrays:
         k = self.shear_stiffness
         if (k > 0.0).any() and not (k > 0.0).all():
             raise ValueError("shear_stiffness must be 0 everywhere or > 0 everywhere")
-        t = checks.finite_array("tension", np.asarray(self.tension, dtype=float))
-        t = np.broadcast_to(t, shape[:1]).copy()
+        t = broadcast_named("tension", checks.finite_array("tension", self.tension), shape[:1])
         if (t < 0.0).any():
             raise ValueError(f"tension must be >= 0 N (tension positive); got {t.min():g} N")
         object.__setattr__(self, "tension", t)
@@ -102,6 +104,14 @@ class SegmentArrays:
     @property
     def n_designs(self) -> int:
         return self.length.shape[0]
+
+    def spin_limit_rpm(self) -> np.ndarray:
+        """(N,) the largest |rpm| the kernel accepts for each design (:mod:`.spin`)."""
+        return spin_limit_rpm(
+            self.length.sum(axis=1),
+            self.bending_stiffness.min(axis=1),
+            (self.lateral_mass * self.length).sum(axis=1),
+        )
 
     @classmethod
     def of(
@@ -140,25 +150,39 @@ class SegmentArrays:
         """N pipe-with-one-insert cells from broadcastable arrays (m; materials are
         :class:`~dsvib.materials.Material`, one for all designs). The added mass (kg/m) is
         one value (or (N,) array) for both segments, or an (N, 2) array (insert, pipe)."""
-        lc, li, do_p, di_p, do_i, di_i = np.broadcast_arrays(
-            *(
-                checks.finite_array(n, np.asarray(v, dtype=float))
-                for n, v in (
-                    ("cell_length", cell_length),
-                    ("insert_length", insert_length),
-                    ("pipe_outer_diameter", pipe_outer_diameter),
-                    ("pipe_inner_diameter", pipe_inner_diameter),
-                    ("insert_outer_diameter", insert_outer_diameter),
-                    ("insert_inner_diameter", insert_inner_diameter),
-                )
-            )
-        )
+        named = {
+            "cell_length": cell_length,
+            "insert_length": insert_length,
+            "pipe_outer_diameter": pipe_outer_diameter,
+            "pipe_inner_diameter": pipe_inner_diameter,
+            "insert_outer_diameter": insert_outer_diameter,
+            "insert_inner_diameter": insert_inner_diameter,
+        }
+        arrays = {n: checks.finite_array(n, v) for n, v in named.items()}
+        try:
+            lc, li, do_p, di_p, do_i, di_i = np.broadcast_arrays(*arrays.values())
+        except ValueError:
+            shapes = ", ".join(f"{n} {a.shape}" for n, a in arrays.items())
+            raise ValueError(
+                f"the design arrays must broadcast to one shape; got {shapes}"
+            ) from None
+        for name, mat in (("pipe_material", pipe_material), ("insert_material", insert_material)):
+            if not isinstance(mat, Material):
+                raise TypeError(f"{name} must be a Material, got {type(mat).__name__}")
         lc, li = np.atleast_1d(lc), np.atleast_1d(li)
+        for name, a in (("cell_length", lc), ("pipe_outer_diameter", do_p)):
+            if (np.atleast_1d(a) <= 0.0).any():
+                raise ValueError(f"{name} must be > 0 m for every design; got {a.min():g} m")
         if (li <= 0.0).any() or (li >= lc).any():
             raise ValueError("insert_length must be > 0 and < cell_length for every design")
         for name, do, di in (("pipe", do_p, di_p), ("insert", do_i, di_i)):
             if (np.atleast_1d(di) < 0.0).any() or (np.atleast_1d(di) >= np.atleast_1d(do)).any():
                 raise ValueError(f"{name}_inner_diameter must be >= 0 and < {name}_outer_diameter")
+        added = checks.finite_array("lateral_added_mass_per_length", lateral_added_mass_per_length)
+        if (added < 0.0).any():
+            raise ValueError(
+                f"lateral_added_mass_per_length must be >= 0 kg/m; got {added.min():g} kg/m"
+            )
         do = np.stack([np.atleast_1d(do_i), np.atleast_1d(do_p)], axis=1)
         di = np.stack([np.atleast_1d(di_i), np.atleast_1d(di_p)], axis=1)
         length = np.stack([li, lc - li], axis=1)
@@ -167,9 +191,7 @@ class SegmentArrays:
         e = np.array([insert_material.youngs_modulus, pipe_material.youngs_modulus])
         g = np.array([insert_material.shear_modulus, pipe_material.shear_modulus])
         rho = np.array([insert_material.density, pipe_material.density])
-        added = np.broadcast_to(
-            np.asarray(lateral_added_mass_per_length, dtype=float).T, area.T.shape
-        ).T
+        added = broadcast_named("lateral_added_mass_per_length", added.T, area.T.shape).T
         return cls(
             length=length,
             axial_stiffness=e * area,
@@ -182,109 +204,6 @@ class SegmentArrays:
             polar_inertia=rho * 2.0 * inertia,
             tension=np.broadcast_to(np.asarray(tension, dtype=float), lc.shape),
         )
-
-
-@dataclass(frozen=True)
-class BatchEdges:
-    """Stop bands of N designs at R speeds, one row per band (flat arrays, length m).
-
-    Attributes
-    ----------
-    design, rpm_index : ndarray of int (m,)
-        Which design (row of the :class:`SegmentArrays`) and which speed of ``rpm``.
-    family, whirl : ndarray of object (m,)
-        Wave family and whirl direction (None at rest and for axial and torsional waves).
-    lower_hz, upper_hz : ndarray (m,)
-        Band edges in Hz. Where ``above_fmax`` is True the band was not followed beyond
-        ``fmax_hz`` (``clip=True``): ``upper_hz`` is then ``fmax_hz``, and the true upper
-        edge lies above it; it is not an edge.
-    above_fmax : ndarray of bool (m,)
-    rpm : ndarray (R,)
-    fmax_hz : float
-    precision : ndarray of object (N,)
-        "double" or "extended", per design.
-    """
-
-    design: np.ndarray
-    rpm_index: np.ndarray
-    family: np.ndarray
-    whirl: np.ndarray
-    lower_hz: np.ndarray
-    upper_hz: np.ndarray
-    above_fmax: np.ndarray
-    rpm: np.ndarray
-    fmax_hz: float
-    families: tuple[str, ...]
-    precision: np.ndarray
-
-    def __len__(self) -> int:
-        return self.design.size
-
-    def edges(self, design: int, rpm_index: int, family: str, whirl: str | None = None):
-        """(k, 2) edges in Hz of one design, speed, family and whirl direction."""
-        sel = self._select(design, rpm_index, family, whirl)
-        return np.stack([self.lower_hz[sel], self.upper_hz[sel]], axis=-1)
-
-    def _select(self, design, rpm_index, family, whirl):
-        return (
-            (self.design == design)
-            & (self.rpm_index == rpm_index)
-            & (self.family == family)
-            & (self.whirl == whirl)
-        )
-
-    def covers(self, lower_hz, upper_hz) -> np.ndarray:
-        """(N, R) bool: at each speed, [lower_hz, upper_hz] (scalars or (R,) arrays, one
-        target per speed) lies inside one stop band of every family and whirl direction of
-        the batch (an open band counts up to ``fmax_hz``; a target above it is an error)."""
-        r = self.rpm.size
-        lo = np.broadcast_to(checks.finite_array("lower_hz", np.asarray(lower_hz, float)), (r,))
-        hi = np.broadcast_to(checks.finite_array("upper_hz", np.asarray(upper_hz, float)), (r,))
-        if (hi > self.fmax_hz).any() or (lo > hi).any() or (lo < 0.0).any():
-            raise ValueError(
-                f"targets must satisfy 0 <= lower_hz <= upper_hz <= fmax_hz ({self.fmax_hz:g})"
-            )
-        keys = [
-            (f, w) for f in self.families for w in ((None, *WHIRLS) if f == "lateral" else (None,))
-        ]
-        hit = np.zeros((self.precision.size, r, len(keys)), dtype=bool)
-        inside = (self.lower_hz <= lo[self.rpm_index]) & (self.upper_hz >= hi[self.rpm_index])
-        for k, (f, w) in enumerate(keys):
-            sel = inside & (self.family == f) & (self.whirl == w)
-            hit[self.design[sel], self.rpm_index[sel], k] = True
-        spinning = self.rpm != 0.0
-        need = np.array(
-            [[f != "lateral" or ((w is None) != s) for (f, w) in keys] for s in spinning]
-        )
-        return np.all(hit | ~need[None], axis=-1)
-
-    def to_frame(self):
-        """A pandas DataFrame, one row per band."""
-        import pandas as pd
-
-        return pd.DataFrame(
-            {
-                "design": self.design,
-                "rpm": self.rpm[self.rpm_index],
-                "family": self.family,
-                "whirl": self.whirl,
-                "lower_hz": self.lower_hz,
-                "upper_hz": self.upper_hz,
-                "above_fmax": self.above_fmax,
-            }
-        )
-
-    def table(self) -> str:
-        """One line per band; an upper edge above ``fmax_hz`` (not followed) shows as
-        "> fmax"."""
-        df = self.to_frame()
-        df["whirl"] = [w or "-" for w in self.whirl]
-        df["upper_hz"] = [
-            f"> {self.fmax_hz:g}" if o else f"{u:.4f}"
-            for u, o in zip(self.upper_hz, self.above_fmax, strict=True)
-        ]
-        df["lower_hz"] = [f"{x:.4f}" for x in self.lower_hz]
-        return df.to_string(index=False)
 
 
 def batch_band_edges_hz(
@@ -318,12 +237,22 @@ def batch_band_edges_hz(
         Floating type of the condensation; "auto" per design, see :func:`precision_of`.
     """
     if not isinstance(designs, SegmentArrays):
+        if isinstance(designs, str | UnitCell) or not hasattr(designs, "__iter__"):
+            raise TypeError(
+                "designs must be a SegmentArrays or a sequence of UnitCell, got "
+                f"{type(designs).__name__}"
+            )
         designs = SegmentArrays.of(designs, **cell_kwargs)
     elif cell_kwargs:
         raise TypeError(f"unexpected keyword(s) with SegmentArrays: {', '.join(cell_kwargs)}")
     fmax_hz = checks.positive("fmax_hz", fmax_hz)
     min_w = hz_to_rad_s(checks.non_negative("min_width_hz", min_width_hz))
-    rpms = checks.finite_array("rpm", np.atleast_1d(np.asarray(rpm, dtype=float)), ndim=1)
+    rpms = checks.finite_array("rpm", np.atleast_1d(checks.finite_array("rpm", rpm)), ndim=1)
+    if not rpms.size:
+        raise ValueError("rpm must hold at least one speed")
+    if not isinstance(clip, bool | np.bool_):
+        raise TypeError(f"clip must be True or False, got {clip!r}")
+    check_spin(rpms, designs.spin_limit_rpm())
     fams = normalise_families(families)
     prec = precision_of(designs, precision)
     om_max = hz_to_rad_s(fmax_hz)

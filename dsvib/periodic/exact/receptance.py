@@ -17,6 +17,8 @@ torsional (theta_x) are rods with one DOF per node.
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Sequence
 
 import numpy as np
@@ -24,6 +26,7 @@ import numpy as np
 from ... import checks
 from ...units import rpm_to_rad_s
 from .segments import SegmentWaves, rod_constants
+from .spin import check_spin, spin_limit_rpm
 
 __all__ = ["chain_receptance", "segment_dynamic_stiffness"]
 
@@ -92,8 +95,17 @@ def segment_dynamic_stiffness(
 ) -> np.ndarray:
     """Damped exact dynamic stiffness of one uniform segment at omega > 0 (rad/s):
     (n, 4, 4) lateral (whirl spin s |Omega| in rad/s, tension P in N), (n, 2, 2) rods."""
+    if not isinstance(seg, SegmentWaves):
+        raise TypeError(f"seg must be a SegmentWaves, got {type(seg).__name__}")
+    checks.choice("family", family, FAMILIES)
+    omega = checks.finite_array("omega", np.atleast_1d(omega), ndim=1)
+    if np.any(omega <= 0.0):
+        raise ValueError(f"omega must be > 0 rad/s, got a minimum of {omega.min():g}")
     if seg.shear_stiffness > 0.0:
-        raise ValueError("the exact receptance takes Rayleigh or Euler-Bernoulli segments")
+        raise ValueError(
+            "seg.shear_stiffness must be 0: the exact receptance takes Rayleigh or "
+            f"Euler-Bernoulli segments, got {seg.shear_stiffness:g} N (Timoshenko)"
+        )
     if family == "lateral":
         return _beam(seg, omega, spin, tension, loss_factor)
     return _rod(seg, family, omega, loss_factor)
@@ -122,6 +134,61 @@ def _repeat(e: np.ndarray, count: int, d: int) -> np.ndarray:
             assert result is not None  # count >= 1 sets it on the first set bit
             return result
         e = _join(e, e, d)
+
+
+def _node(name: str, node, n_nodes: int) -> int:
+    if isinstance(node, bool) or not isinstance(node, numbers.Integral):
+        raise TypeError(f"{name} must be an integer node index, got {type(node).__name__} {node!r}")
+    if not 0 <= node < n_nodes:
+        raise ValueError(f"{name} must be in 0..{n_nodes - 1}, got {node}")
+    return int(node)
+
+
+def _checked_sections(sections) -> list:
+    """The sections as lists of (tuple of SegmentWaves, count >= 1) runs, or an error naming
+    the run."""
+    if isinstance(sections, str) or not isinstance(sections, Sequence) or not sections:
+        raise ValueError("sections must be a non-empty sequence of sections (lists of runs)")
+    out = []
+    for i, section in enumerate(sections):
+        if isinstance(section, str) or not isinstance(section, Sequence) or not section:
+            raise ValueError(
+                f"sections[{i}] must be a non-empty sequence of (segments, count) runs"
+            )
+        runs = []
+        for j, run in enumerate(section):
+            where = f"sections[{i}][{j}]"
+            try:
+                segs, count = run
+            except (TypeError, ValueError):
+                raise TypeError(f"{where} must be a (segments, count) pair") from None
+            segs = tuple(segs)
+            if not segs:
+                raise ValueError(f"{where} needs at least one segment")
+            for k, seg in enumerate(segs):
+                if not isinstance(seg, SegmentWaves):
+                    raise TypeError(
+                        f"{where} segment {k} must be a SegmentWaves, got {type(seg).__name__}"
+                    )
+            runs.append((segs, checks.positive_int(f"{where} count", count)))
+        out.append(runs)
+    return out
+
+
+def _checked_fixed(fixed, n_nodes: int, d: int) -> dict[int, tuple[int, ...]]:
+    if fixed is None:
+        return {}
+    if not isinstance(fixed, dict):
+        raise TypeError(f"fixed must be a dict node -> DOFs, got {type(fixed).__name__}")
+    out = {}
+    for node, dofs in fixed.items():
+        n = _node("fixed node", node, n_nodes)
+        dofs = tuple(dofs)
+        for k in dofs:
+            if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 0 <= k < d:
+                raise ValueError(f"fixed[{node}] DOFs must be in 0..{d - 1}, got {k!r}")
+        out[n] = dofs
+    return out
 
 
 def chain_receptance(
@@ -167,14 +234,21 @@ def chain_receptance(
         raise ValueError("hz must be a one-dimensional array of frequencies > 0")
     eta = checks.non_negative("loss_factor", loss_factor)
     tension = checks.non_negative("tension", tension)
+    d = 2 if family == "lateral" else 1
+    sections = _checked_sections(sections)
     n_nodes = len(sections) + 1
     for name, node in (("force_node", force_node), ("response_node", response_node)):
-        if not 0 <= int(node) < n_nodes:
-            raise ValueError(f"{name} must be in 0..{n_nodes - 1}, got {node}")
-    d = 2 if family == "lateral" else 1
-    fixed = fixed or {}
+        _node(name, node, n_nodes)
+    fixed = _checked_fixed(fixed, n_nodes, d)
     omega = 2 * np.pi * hz
-    spin = abs(rpm_to_rad_s(checks.real("rpm", rpm))) if family == "lateral" else 0.0
+    rpm = checks.real("rpm", rpm)
+    if family == "lateral":
+        segs = [(seg, count) for section in sections for run, count in section for seg in run]
+        length = math.fsum(s.length * c for s, c in segs)
+        mass = math.fsum(s.lateral_mass * s.length * c for s, c in segs)
+        ei = min(s.bending_stiffness for s, _ in segs)
+        check_spin(rpm, spin_limit_rpm(length, ei, mass), what="chain")
+    spin = abs(rpm_to_rad_s(rpm)) if family == "lateral" else 0.0
     whirls = (1.0, -1.0) if spin > 0.0 else (1.0,)
     total = np.zeros(hz.size, dtype=complex)
     for sign in whirls:
@@ -183,8 +257,6 @@ def chain_receptance(
         for i, section in enumerate(sections):
             face = None
             for segs, count in section:
-                if count < 1 or not segs:
-                    raise ValueError("every run needs at least one segment and count >= 1")
                 run: np.ndarray | None = None
                 for seg in segs:
                     key = id(seg)

@@ -36,6 +36,7 @@ insert next to a slender shaft makes the condensation cancel many digits (see th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,22 @@ from .timoshenko import timoshenko_halves
 BEAM_THEORIES = ("rayleigh", "euler-bernoulli", "timoshenko")
 """Lateral beam theories of the exact kernel (Timoshenko: :mod:`.timoshenko`, below the shear
 cut-off)."""
+
+
+_WAVE_FIELDS = (
+    "length",
+    "axial_stiffness",
+    "axial_inertia",
+    "torsional_stiffness",
+    "torsional_inertia",
+    "bending_stiffness",
+    "lateral_mass",
+    "rotary_inertia",
+    "polar_inertia",
+    "shear_stiffness",
+)
+_POSITIVE_FIELDS = 7
+"""The first seven fields must be > 0, the others >= 0 (all finite)."""
 
 
 @dataclass(frozen=True)
@@ -87,6 +104,15 @@ class SegmentWaves:
     rotary_inertia: float
     polar_inertia: float
     shear_stiffness: float = 0.0
+
+    def __post_init__(self):
+        for i, name in enumerate(_WAVE_FIELDS):
+            v = getattr(self, name)
+            if not (isinstance(v, float | int | np.floating | np.integer) and math.isfinite(v)):
+                checks.real(name, v)  # raises, naming the field
+            if v < 0.0 or (v == 0.0 and i < _POSITIVE_FIELDS):
+                sign = "> 0" if i < _POSITIVE_FIELDS else ">= 0"
+                raise ValueError(f"{name} must be {sign}, got {v!r}")
 
     @classmethod
     def of(

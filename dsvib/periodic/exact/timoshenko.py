@@ -56,9 +56,15 @@ def timoshenko_waves(seg, omega, spin, tension):
     if np.any(jj >= k):
         i = np.unravel_index(np.argmax(jj / k), np.broadcast(jj, k).shape)
         f = float(np.broadcast_to(w, jj.shape)[i]) / (2 * np.pi)
+        # the cut-off of that segment at that spin: rho I w^2 - s |Omega| rho I_p w = k
+        b_ = -float(np.broadcast_to(np.asarray(spin, dtype=float) * seg.polar_inertia, jj.shape)[i])
+        a_ = float(np.broadcast_to(np.asarray(seg.rotary_inertia, dtype=float), jj.shape)[i])
+        k_ = float(np.broadcast_to(np.asarray(k, dtype=float), jj.shape)[i])
+        cut = (-b_ + np.sqrt(b_ * b_ + 4.0 * a_ * k_)) / (2.0 * a_) / (2 * np.pi) if a_ > 0 else f
         raise ValueError(
-            f"beam='timoshenko': {f:.6g} Hz is above the shear cut-off of a segment (a second "
-            "propagating wave); the exact kernel covers Timoshenko segments below it only"
+            f"beam='timoshenko': {f:.6g} Hz is above the shear cut-off ({cut:.6g} Hz) of a "
+            "segment (a second propagating wave); the exact kernel covers Timoshenko segments "
+            "below it only: keep fmax_hz (and hz) below it, or use beam='rayleigh'"
         )
     aa = (k + p) * ei
     bb = p * (jj - k) + k * jj + mw2 * ei
