@@ -119,7 +119,8 @@ def _section(section) -> Section:
 
 
 def _outer_diameter(section: Section) -> float:
-    if _section(section).outer_diameter is None:
+    section = _section(section)
+    if section.outer_diameter is None:
         raise ValueError(
             "the fluid model needs a circular section (outer_diameter); this section has none"
         )
@@ -140,8 +141,8 @@ def outer_area(section: Section) -> float:
 
 def added_mass_coefficient(section: Section, fluid: Fluid) -> float:
     """C_a of the outside fluid: the override, else (D_h^2 + D_o^2) / (D_h^2 - D_o^2), else 1."""
-    if _fluid(fluid) is None:
-        raise TypeError("fluid must be a Fluid, got None")
+    if not isinstance(fluid, Fluid):
+        raise TypeError(f"fluid must be a Fluid, got {type(fluid).__name__}")
     _section(section)
     if fluid.added_mass_coefficient is not None:
         return fluid.added_mass_coefficient
@@ -160,7 +161,8 @@ def lateral_added_mass_per_length(section: Section, fluid: Fluid | None) -> floa
     0 for ``fluid=None``.
     """
     _section(section)
-    if _fluid(fluid) is None:
+    fluid = _fluid(fluid)
+    if fluid is None:
         return 0.0
     m = 0.0
     if fluid.inside:
@@ -177,7 +179,8 @@ def effective_mass_per_length(section: Section, material: Material, fluid: Fluid
     by the fluid. It may be negative (a light, sealed pipe floats).
     """
     m = _material(material).density * _section(section).area
-    if _fluid(fluid) is None:
+    fluid = _fluid(fluid)
+    if fluid is None:
         return m
     if fluid.inside:
         m += fluid.density * bore_area(section)
@@ -213,7 +216,8 @@ def check_fluid_on(fluid: Fluid | None, segments) -> None:
 def buoyancy_factor(material: Material, fluid: Fluid | None) -> float:
     """1 - rho_f / rho_s: buoyant over dry weight of a pipe full of and in the fluid."""
     _material(material)
-    if _fluid(fluid) is None:
+    fluid = _fluid(fluid)
+    if fluid is None:
         return 1.0
     return 1.0 - fluid.density / material.density
 

@@ -139,9 +139,10 @@ def _repeat(e: np.ndarray, count: int, d: int) -> np.ndarray:
 def _node(name: str, node, n_nodes: int) -> int:
     if isinstance(node, bool) or not isinstance(node, numbers.Integral):
         raise TypeError(f"{name} must be an integer node index, got {type(node).__name__} {node!r}")
-    if not 0 <= node < n_nodes:
+    index = int(node)
+    if not 0 <= index < n_nodes:
         raise ValueError(f"{name} must be in 0..{n_nodes - 1}, got {node}")
-    return int(node)
+    return index
 
 
 def _checked_sections(sections) -> list:
@@ -170,7 +171,12 @@ def _checked_sections(sections) -> list:
                     raise TypeError(
                         f"{where} segment {k} must be a SegmentWaves, got {type(seg).__name__}"
                     )
-            runs.append((segs, checks.positive_int(f"{where} count", count)))
+            if isinstance(count, bool) or not isinstance(count, numbers.Integral) or count < 1:
+                bad_type = isinstance(count, bool) or not isinstance(count, numbers.Integral)
+                raise (TypeError if bad_type else ValueError)(
+                    f"{where} needs an integer count >= 1, got {count!r}"
+                )
+            runs.append((segs, int(count)))
         out.append(runs)
     return out
 
@@ -185,7 +191,7 @@ def _checked_fixed(fixed, n_nodes: int, d: int) -> dict[int, tuple[int, ...]]:
         n = _node("fixed node", node, n_nodes)
         dofs = tuple(dofs)
         for k in dofs:
-            if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 0 <= k < d:
+            if isinstance(k, bool) or not isinstance(k, numbers.Integral) or not 0 <= int(k) < d:
                 raise ValueError(f"fixed[{node}] DOFs must be in 0..{d - 1}, got {k!r}")
         out[n] = dofs
     return out
@@ -239,7 +245,7 @@ def chain_receptance(
     n_nodes = len(sections) + 1
     for name, node in (("force_node", force_node), ("response_node", response_node)):
         _node(name, node, n_nodes)
-    fixed = _checked_fixed(fixed, n_nodes, d)
+    fixed_dofs = _checked_fixed(fixed, n_nodes, d)
     omega = 2 * np.pi * hz
     rpm = checks.real("rpm", rpm)
     if family == "lateral":
@@ -269,7 +275,9 @@ def chain_receptance(
                 run = _repeat(run, int(count), d)
                 face = run if face is None else _join(face, run, d)
             big[:, i * d : (i + 2) * d, i * d : (i + 2) * d] += face
-        keep = [n * d + k for n in range(n_nodes) for k in range(d) if k not in fixed.get(n, ())]
+        keep = [
+            n * d + k for n in range(n_nodes) for k in range(d) if k not in fixed_dofs.get(n, ())
+        ]
         where = {g: j for j, g in enumerate(keep)}
         f_at, r_at = force_node * d, response_node * d
         if f_at not in where:

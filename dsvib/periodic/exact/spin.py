@@ -31,11 +31,11 @@ def spin_limit_rpm(length, min_bending_stiffness, lateral_mass_total):
 
 
 def check_spin(rpm, limit_rpm, name: str = "rpm", what: str = "cell") -> None:
-    """ResultError naming ``name`` when any |rpm| exceeds ``limit_rpm`` (scalars or arrays)."""
-    over = np.abs(np.asarray(rpm, dtype=float)) > np.asarray(limit_rpm, dtype=float)
-    if np.any(over):
-        worst = float(np.max(np.abs(np.asarray(rpm, dtype=float))))
-        lim = float(np.min(limit_rpm))
+    """ResultError naming ``name`` when the largest |rpm| exceeds the smallest ``limit_rpm``
+    (scalars or arrays: a batch of designs at several speeds)."""
+    worst = float(np.max(np.abs(np.asarray(rpm, dtype=float))))
+    lim = float(np.min(limit_rpm))
+    if worst > lim:
         raise ResultError(
             f"{name}: |rpm| must be <= {lim:.4g} for this {what} ({SPIN_RATIO_LIMIT:.0e} times "
             f"its lowest pinned-pinned bending frequency); got {worst:.4g} rpm: beyond that "
