@@ -147,6 +147,27 @@ CASES = [
      ValueError, ["fmax_hz", "cut-off (", "Hz"]),
     ("timoshenko hz", lambda: attenuation(_cell(), [2e6], beam="timoshenko"), ValueError,
      ["hz", "cut-off ("]),
+    # ---- frequencies below what the kernel resolves, results that would be NaN
+    ("attenuation hz tiny", lambda: attenuation(_cell(), [1e-5]), ResultError,
+     ["hz must be 0 or >=", "Hz"]),
+    ("cbs hz tiny", lambda: complex_band_structure(_cell(), [0.0, 1e-5]), ResultError,
+     ["hz must be 0 or >=", "Hz"]),
+    ("attenuation hz huge", lambda: attenuation(full_scale_cell(), [1e50]), ValueError,
+     ["hz must be below about", "Hz"]),
+    ("cbs hz huge", lambda: complex_band_structure(_cell(), [1e30]), ValueError,
+     ["hz must be below about", "Hz"]),
+    ("stop_bands fmax huge", lambda: stop_bands(_cell(), fmax_hz=1e40), ValueError,
+     ["fmax_hz must be below about", "Hz"]),
+    ("compiled edges fmax huge", lambda: all_band_edges_hz(full_scale_cell(), fmax_hz=1e40),
+     ValueError, ["fmax_hz must be below about", "Hz"]),
+    ("edges fmax tiny", lambda: all_band_edges_hz(_cell(), fmax_hz=1e-300), ValueError,
+     ["fmax_hz must be >=", "Hz"]),
+    ("compiled edges fmax tiny", lambda: all_band_edges_hz(full_scale_cell(), fmax_hz=1e-300),
+     ValueError, ["fmax_hz must be >=", "Hz"]),
+    ("stop_bands fmax tiny", lambda: stop_bands(_cell(), fmax_hz=1e-300), ValueError,
+     ["fmax_hz must be >=", "Hz"]),
+    ("batch fmax tiny", lambda: batch_band_edges_hz(_arrays(), fmax_hz=1e-300), ValueError,
+     ["fmax_hz must be >=", "Hz"]),
     ("cell as text", lambda: all_band_edges_hz("abc"), TypeError, ["cell must be a UnitCell"]),
     # ---- SegmentArrays and the batch
     ("arrays shape", lambda: SegmentArrays(**_fields(lateral_mass=np.ones((3, 5)))),
@@ -328,3 +349,25 @@ def test_widget_shows_a_bad_combination_instead_of_raising():
     assert ui.result is None and "insert ID" in ui.message.value
     good = ui.set(insert_inner_diameter=0.0)
     assert good is not None and ui.error is None and ui.message.value == ""
+
+
+def test_a_nan_attenuation_is_never_returned(monkeypatch):
+    """The last guard: should the kernel's least attenuated wave come out NaN at some
+    frequency, attenuation() and complex_band_structure() raise naming hz."""
+    from dsvib.periodic.exact import api
+
+    real_mu = api._mu
+
+    def poisoned(prob, p, hz):
+        mu, prop = real_mu(prob, p, hz)
+        mu = mu.copy()
+        mu[-1, 0] = complex("nan")
+        return mu, prop
+
+    monkeypatch.setattr(api, "_mu", poisoned)
+    for call in (
+        lambda: attenuation(_cell(), [10.0, 30.0]),
+        lambda: complex_band_structure(_cell(), [10.0, 30.0]),
+    ):
+        with pytest.raises(ResultError, match="hz: .* not a finite number at 30 Hz"):
+            call()

@@ -24,9 +24,12 @@ tension : float or None
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ... import checks
+from ...analysis.stability import ResultError
 from ...assembly import Segment
 from ...units import hz_to_rad_s, rpm_to_rad_s
 from ..cell import FAMILIES, WHIRLS, UnitCell, as_cell
@@ -36,7 +39,7 @@ from ..waves import DEFAULT_FMAX_HZ, normalise_families
 from . import fast
 from .cells import cell_tension, cell_waves
 from .kernel import OMEGA_FLOOR, Problem, classify_t, edges
-from .precision import waves_precision
+from .precision import low_frequency_limit_hz, waves_precision
 from .spin import check_segments_spin
 
 
@@ -69,7 +72,7 @@ def _problems(cell, rpm, families, beam, added, tension, whirl=WHIRLS, precision
     if rods:  # axial and torsional share one batch
         prob = Problem.of(segs, rods, [0.0] * len(rods), force, dt)
         out.append((prob, [(f, None) for f in rods]))
-    return cell, rpm, out
+    return cell, rpm, out, segs
 
 
 def _check_whirl(family: str, whirl, rpm: float):
@@ -112,9 +115,11 @@ def all_band_edges_hz(
     )  # fmt: skip
     if fast_out is not None:
         return fast_out
-    _, _, probs = _problems(
+    _, _, probs, segs = _problems(
         cell, rpm, families, beam, lateral_added_mass_per_length, tension, _whirl, precision
     )
+    _check_fmax(fmax_hz, segs, probs[0][0].dtype)
+    _check_phase(segs, rpm, float(probs[0][0].tensions[0]), fmax_hz, "fmax_hz")
     out = {}
     for prob, keys in probs:
         for key, e in zip(keys, edges(prob, hz_to_rad_s(fmax_hz), min_w), strict=True):
@@ -133,7 +138,9 @@ def _compiled_edges_hz(cell, rpm, families, fmax_hz, beam, added, tension, min_w
     check_segments_spin(segs, rpm)
     if not fast.usable(segs, waves_precision(segs, precision)):
         return None
+    _check_fmax(fmax_hz, segs, np.float64)
     force = cell_tension(cell, tension)
+    _check_phase(segs, rpm, force, fmax_hz, "fmax_hz")
     spin = abs(rpm_to_rad_s(rpm))
     fams = normalise_families(families)
     batches = []
@@ -196,10 +203,82 @@ def attenuation(
     hz = _check_hz(hz)
     rpm = checks.real("rpm", rpm)
     _check_whirl(family, whirl, rpm)
-    _, _, probs = _problems(cell, rpm, (family,), **_kw(kwargs), whirl=whirl or WHIRLS)
+    _, _, probs, segs = _problems(cell, rpm, (family,), **_kw(kwargs), whirl=whirl or WHIRLS)
     prob, keys = probs[0]
+    _check_low_hz(hz, segs, prob.dtype)
+    if hz.size:
+        _check_phase(segs, rpm, float(probs[0][0].tensions[0]), float(hz.max()), "hz")
     mu, _ = _mu(prob, keys.index((family, whirl)), hz)
+    _check_result(mu, hz)
     return mu.real[:, 0]
+
+
+def _check_low_hz(hz: np.ndarray, segs, dtype) -> None:
+    """ResultError naming hz for frequencies between 0 and the kernel's low-frequency limit
+    (:func:`~.precision.low_frequency_limit_hz`)."""
+    if not hz.size:
+        return
+    low = low_frequency_limit_hz(segs, dtype)
+    bad = hz[(hz > 0.0) & (hz < low)]
+    if bad.size:
+        raise ResultError(
+            f"hz must be 0 or >= {low:.3g} Hz for this cell: below that its waves are lost "
+            f"in round-off ({'double' if np.dtype(dtype) == np.float64 else 'extended'} "
+            f"precision); got {bad.min():.3g} Hz"
+        )
+
+
+PHASE_LIMIT = 1e8
+"""Largest propagating phase across the cell (rad) the kernel evaluates: sines and cosines of
+larger arguments keep fewer than 8 digits in double precision (and beyond ~1e18 the
+clamped-clamped counts overflow their integers)."""
+
+
+def _check_phase(segs, rpm: float, tension: float, hz_max: float, name: str) -> None:
+    """ValueError naming ``name`` when the propagating phase across the cell at ``hz_max``
+    (the larger of the rod phases and the Rayleigh bending phase of the backward whirl, the
+    shorter wave; plain floats, a few microseconds) exceeds :data:`PHASE_LIMIT`."""
+    w = hz_to_rad_s(hz_max)
+    spin = abs(rpm_to_rad_s(rpm))
+    bend = axial = torsion = 0.0
+    for s in segs:
+        q = tension - w * w * s.rotary_inertia - spin * w * s.polar_inertia
+        r = math.sqrt(q * q + 4.0 * s.bending_stiffness * s.lateral_mass * w * w)
+        mw2 = s.lateral_mass * w * w
+        b2 = 2.0 * mw2 / (r + q) if q > 0.0 else (r - q) / (2.0 * s.bending_stiffness)
+        bend += math.sqrt(b2) * s.length
+        axial += math.sqrt(s.axial_inertia / s.axial_stiffness) * s.length
+        torsion += math.sqrt(s.torsional_inertia / s.torsional_stiffness) * s.length
+    phase = max(bend, w * axial, w * torsion)
+    if not phase <= PHASE_LIMIT:
+        f_lim = PHASE_LIMIT / (2.0 * math.pi * max(axial, torsion))
+        raise ValueError(
+            f"{name} must be below about {f_lim:.3g} Hz for this cell (where a wave takes "
+            f"{PHASE_LIMIT:.0e} rad to cross it: sines and cosines of larger phases lose "
+            f"their digits); got {hz_max:.3g} Hz"
+        )
+
+
+def _check_fmax(fmax_hz: float, segs, dtype) -> None:
+    low = low_frequency_limit_hz(segs, dtype)
+    if fmax_hz < low:
+        raise ValueError(
+            f"fmax_hz must be >= {low:.3g} Hz for this cell (the lowest frequency the exact "
+            f"kernel resolves in its precision); got {fmax_hz:.3g} Hz"
+        )
+
+
+def _check_result(mu: np.ndarray, hz: np.ndarray) -> None:
+    """ResultError naming hz where the least attenuated wave's mu came out NaN or inf (never
+    returned). (A more attenuated wave's may overflow where cosh(a L) does: that wave
+    carries nothing across the cell, and the least attenuated one is what is reported.)"""
+    bad = ~np.isfinite(mu[:, 0])
+    if np.any(bad):
+        raise ResultError(
+            f"hz: the exact kernel's attenuation is not a finite number at "
+            f"{', '.join(f'{h:.6g}' for h in hz[bad][:5])} Hz (the cell's data or these "
+            "frequencies are too extreme for its precision); no result is returned"
+        )
 
 
 def _kw(kwargs) -> dict:
@@ -222,11 +301,15 @@ def complex_band_structure(
     """alpha(omega), beta(omega) of every family (and whirl) from the exact kernel, as
     :func:`dsvib.periodic.complex_band_structure`."""
     hz = _check_hz(hz)
-    cell, rpm, probs = _problems(cell, rpm, families, **_kw(kwargs))
+    cell, rpm, probs, segs = _problems(cell, rpm, families, **_kw(kwargs))
     waves = []
+    if hz.size:
+        _check_phase(segs, rpm, float(probs[0][0].tensions[0]), float(hz.max()), "hz")
     for prob, keys in probs:
+        _check_low_hz(hz, segs, prob.dtype)
         for p, (fam, whirl) in enumerate(keys):
             mu, prop = _mu(prob, p, hz)
+            _check_result(mu, hz)
             waves.append(WaveAttenuation(fam, whirl, hz, mu, prop))
     return ComplexBandStructure(cell, rpm, hz, tuple(waves))
 
@@ -258,7 +341,9 @@ def stop_bands(
     ``"exact"``), with the kL at each edge and the largest attenuation inside (41 samples)."""
     fmax_hz = checks.positive("fmax_hz", fmax_hz)
     min_w = hz_to_rad_s(checks.non_negative("min_width_hz", min_width_hz))
-    cell, rpm, probs = _problems(cell, rpm, families, **_kw(kwargs))
+    cell, rpm, probs, segs = _problems(cell, rpm, families, **_kw(kwargs))
+    _check_fmax(fmax_hz, segs, probs[0][0].dtype)
+    _check_phase(segs, rpm, float(probs[0][0].tensions[0]), fmax_hz, "fmax_hz")
     bands = []
     frac = np.linspace(0.02, 0.98, 41)
     for prob, keys in probs:

@@ -36,6 +36,7 @@ from .batch_edges import BatchEdges, broadcast_named
 from .cells import cell_tension, cell_waves
 from .kernel import Problem, edges_flat
 from .precision import (
+    batch_low_frequency_limit_hz,
     precision_of,
 )
 from .segments import SegmentStack
@@ -255,6 +256,12 @@ def batch_band_edges_hz(
     check_spin(rpms, designs.spin_limit_rpm())
     fams = normalise_families(families)
     prec = precision_of(designs, precision)
+    low = float(np.max(batch_low_frequency_limit_hz(designs, prec)))
+    if fmax_hz < low:
+        raise ValueError(
+            f"fmax_hz must be >= {low:.3g} Hz for these designs (the lowest frequency the "
+            f"exact kernel resolves in its precision); got {fmax_hz:.3g} Hz"
+        )
     om_max = hz_to_rad_s(fmax_hz)
     spins = np.abs(rpm_to_rad_s(rpms))
     rows = []  # (design, rpm_index, family, whirl, lo, hi, open) chunks

@@ -3,6 +3,8 @@ precision otherwise (see :mod:`.batch` for the estimate and its measured errors)
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ... import checks
@@ -51,6 +53,43 @@ def waves_precision(segs, precision: str = "auto", rtol: float = SINGLE_DOUBLE_R
 
 
 _EPS = float(np.finfo(float).eps)
+_EPS_EXTENDED = float(np.finfo(EXTENDED).eps)
+
+
+def batch_low_frequency_limit_hz(arrays, precision: np.ndarray) -> np.ndarray:
+    """:func:`low_frequency_limit_hz` of each design (N,) of a :class:`~.batch.SegmentArrays`,
+    ``precision`` the "double" / "extended" of each (:func:`precision_of`)."""
+    length = arrays.length.sum(axis=1)
+    mass = (arrays.lateral_mass * arrays.length).sum(axis=1)
+    ei = arrays.bending_stiffness.min(axis=1)
+    f_ref = np.pi / (2.0 * length**2) * np.sqrt(ei * length / mass)
+    eps = np.where(precision == "double", _EPS, float(np.finfo(EXTENDED).eps))
+    return f_ref * np.sqrt(eps * stiffness_ratio(arrays))
+
+
+def low_frequency_limit_hz(segs, dtype) -> float:
+    """The lowest positive frequency (Hz) at which the kernel resolves one cell's waves in
+    the floating type ``dtype``: f_ref sqrt(eps kappa), f_ref the pinned-pinned bending
+    frequency of one beam of the cell's length, softest EI and total lateral mass, kappa
+    the stiffness ratio of :func:`waves_precision`. Below it the Bloch polynomial's
+    t - 2 ~ (omega / omega_ref)^2 is lost in the condensation's round-off (eps kappa) and
+    the attenuation is noise (measured on the lab cell: up to 0.01 Np per cell below
+    1e-4 Hz, where the cell passes every wave; this limit is 7e-4 Hz there in extended
+    precision, 0.03 Hz in double)."""
+    length = mass = 0.0
+    ei = math.inf
+    bend, axial, torsion = [], [], []
+    for s in segs:  # one pass in plain floats: this runs on every evaluation
+        length += s.length
+        mass += s.lateral_mass * s.length
+        ei = min(ei, s.bending_stiffness)
+        bend.append(s.bending_stiffness / s.length**3)
+        axial.append(s.axial_stiffness / s.length)
+        torsion.append(s.torsional_stiffness / s.length)
+    ratio = max(1.0, *(max(k) / min(k) for k in (bend, axial, torsion)))
+    f_ref = math.pi / (2.0 * length * length) * math.sqrt(ei * length / mass)
+    eps = _EPS if np.dtype(dtype) == np.float64 else _EPS_EXTENDED
+    return f_ref * math.sqrt(eps * ratio)
 
 
 def precision_of(arrays, precision: str = "auto") -> np.ndarray:

@@ -37,7 +37,8 @@ insert next to a slender shaft makes the condensation cancel many digits (see th
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import operator
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -51,22 +52,6 @@ from .timoshenko import timoshenko_halves
 BEAM_THEORIES = ("rayleigh", "euler-bernoulli", "timoshenko")
 """Lateral beam theories of the exact kernel (Timoshenko: :mod:`.timoshenko`, below the shear
 cut-off)."""
-
-
-_WAVE_FIELDS = (
-    "length",
-    "axial_stiffness",
-    "axial_inertia",
-    "torsional_stiffness",
-    "torsional_inertia",
-    "bending_stiffness",
-    "lateral_mass",
-    "rotary_inertia",
-    "polar_inertia",
-    "shear_stiffness",
-)
-_POSITIVE_FIELDS = 7
-"""The first seven fields must be > 0, the others >= 0 (all finite)."""
 
 
 @dataclass(frozen=True)
@@ -106,6 +91,16 @@ class SegmentWaves:
     shear_stiffness: float = 0.0
 
     def __post_init__(self):
+        v = _WAVE_VALUES(self)
+        try:  # the fast path (a few microseconds: one is built per segment per evaluation)
+            if min(v[:7]) > 0.0 and min(v[7:]) >= 0.0 and all(map(math.isfinite, v)):
+                return
+        except TypeError:
+            pass
+        self._refuse()
+
+    def _refuse(self):
+        """Raise for the first field that is not a finite number in its range."""
         for i, name in enumerate(_WAVE_FIELDS):
             v = getattr(self, name)
             if not (isinstance(v, float | int | np.floating | np.integer) and math.isfinite(v)):
@@ -161,6 +156,12 @@ class SegmentWaves:
                 cowper_shear_coefficient(sec, mat) * g * sec.area if beam == "timoshenko" else 0.0
             ),
         )
+
+
+_WAVE_FIELDS = tuple(f.name for f in fields(SegmentWaves))
+_WAVE_VALUES = operator.attrgetter(*_WAVE_FIELDS)
+_POSITIVE_FIELDS = 7
+"""The first seven fields must be > 0, the others >= 0 (all finite)."""
 
 
 # --------------------------------------------------------------------------- rods

@@ -50,4 +50,7 @@ def check_segments_spin(segs, rpm, name: str = "rpm") -> None:
     length = math.fsum(s.length for s in segs)
     mass = math.fsum(s.lateral_mass * s.length for s in segs)
     ei = min(s.bending_stiffness for s in segs)
-    check_spin(rpm, spin_limit_rpm(length, ei, mass), name)
+    # plain floats first (this runs on every evaluation); the message from check_spin
+    limit = SPIN_RATIO_LIMIT * 30.0 / length**2 * math.sqrt(ei * length / mass) * math.pi
+    if abs(rpm) > limit:
+        check_spin(rpm, spin_limit_rpm(length, ei, mass), name)
