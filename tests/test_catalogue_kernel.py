@@ -371,3 +371,21 @@ def test_a_nan_attenuation_is_never_returned(monkeypatch):
     ):
         with pytest.raises(ResultError, match="hz: .* not a finite number at 30 Hz"):
             call()
+
+
+def test_spin_limit_is_far_above_drilling_speeds():
+    """The exact kernel's spin limit is per segment, so a long string of long cells keeps it
+    (a limit from the whole string's length would refuse a few hundred rpm): the full-scale
+    string of 300 cells at 2400 rpm and a long-cell design are computed."""
+    from dsvib.explore.compute import spin_limit
+
+    for design in (
+        Design.lab(),
+        Design.full_scale(),
+        Design.full_scale(cell_length=6.5, insert_outer_diameter=0.3715),
+    ):
+        assert spin_limit(design) > 1e8
+    frf = exact_string_frf(Design.full_scale(rpm=2400.0), "lateral", np.array([10.0]), 0.5)
+    assert np.all(np.isfinite(frf.receptance))
+    cell = Design.full_scale(cell_length=6.5, insert_outer_diameter=0.3715).cell()
+    assert all_band_edges_hz(cell, 2400.0, "lateral", 20.0)

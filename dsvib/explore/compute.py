@@ -202,11 +202,16 @@ def live_mesh(design: Design, per_wavelength: int = LIVE_ELEMENTS_PER_WAVELENGTH
 def spin_limit(design: Design) -> float:
     """The largest |rpm| the explorer computes for ``design`` (the exact kernel's limit,
     :mod:`dsvib.periodic.exact.spin`): beyond it the bands cannot be guaranteed."""
-    mat, shaft, ins = design.material, design.shaft_section, design.insert_section
-    li, lc = design.insert_length, design.cell_length
-    ei = mat.youngs_modulus * min(shaft.second_moment_y, ins.second_moment_y)
-    mass = mat.density * (shaft.area * (lc - li) + ins.area * li)
-    return float(spin_limit_rpm(lc, ei, mass))
+    mat, li = design.material, design.insert_length
+    return min(
+        float(
+            spin_limit_rpm(length, mat.youngs_modulus * sec.second_moment_y, mat.density * sec.area)
+        )
+        for length, sec in (
+            (design.cell_length - li, design.shaft_section),
+            (li, design.insert_section),
+        )
+    )
 
 
 def _frf_points(design: Design) -> tuple[float, float]:

@@ -307,7 +307,8 @@ class ExplorerUI:
             else:
                 _checks.real(name, v)
             shown = 1e3 * v if name in MM_FIELDS else v
-            if not (ctrl.min <= shown <= ctrl.max):
+            slack = 1e-9 * max(1.0, abs(ctrl.max), abs(ctrl.min))  # mm <-> m round-off
+            if not (ctrl.min - slack <= shown <= ctrl.max + slack):
                 unit = " mm" if name in MM_FIELDS else ""
                 given = f"{v!r} m ({shown:g} mm)" if name in MM_FIELDS else f"{v!r}"
                 raise ValueError(

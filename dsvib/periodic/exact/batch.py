@@ -108,11 +108,7 @@ class SegmentArrays:
 
     def spin_limit_rpm(self) -> np.ndarray:
         """(N,) the largest |rpm| the kernel accepts for each design (:mod:`.spin`)."""
-        return spin_limit_rpm(
-            self.length.sum(axis=1),
-            self.bending_stiffness.min(axis=1),
-            (self.lateral_mass * self.length).sum(axis=1),
-        )
+        return spin_limit_rpm(self.length, self.bending_stiffness, self.lateral_mass).min(axis=1)
 
     @classmethod
     def of(

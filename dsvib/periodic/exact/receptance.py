@@ -17,7 +17,6 @@ torsional (theta_x) are rods with one DOF per node.
 
 from __future__ import annotations
 
-import math
 import numbers
 from collections.abc import Sequence
 
@@ -26,7 +25,7 @@ import numpy as np
 from ... import checks
 from ...units import rpm_to_rad_s
 from .segments import SegmentWaves, rod_constants
-from .spin import check_spin, spin_limit_rpm
+from .spin import check_segments_spin
 
 __all__ = ["chain_receptance", "segment_dynamic_stiffness"]
 
@@ -249,11 +248,8 @@ def chain_receptance(
     omega = 2 * np.pi * hz
     rpm = checks.real("rpm", rpm)
     if family == "lateral":
-        segs = [(seg, count) for section in sections for run, count in section for seg in run]
-        length = math.fsum(s.length * c for s, c in segs)
-        mass = math.fsum(s.lateral_mass * s.length * c for s, c in segs)
-        ei = min(s.bending_stiffness for s, _ in segs)
-        check_spin(rpm, spin_limit_rpm(length, ei, mass), what="chain")
+        runs = (run for section in sections for run, _ in section)
+        check_segments_spin([seg for run in runs for seg in run], rpm, what="chain")
     spin = abs(rpm_to_rad_s(rpm)) if family == "lateral" else 0.0
     whirls = (1.0, -1.0) if spin > 0.0 else (1.0,)
     total = np.zeros(hz.size, dtype=complex)

@@ -2,12 +2,13 @@
 
 The finite-element path refuses a spin more than
 :data:`~dsvib.analysis.stability.SPIN_RATIO_LIMIT` times the model's lowest natural frequency
-(:func:`~dsvib.analysis.stability.check_spin`). The exact kernel applies the same limit to
-its cells, with the lowest pinned-pinned bending frequency of the cell taken as one uniform
-beam of its length, its softest EI and its total lateral mass,
-pi^2 / L^2 sqrt(EI_min L / m_total): beyond it the gyroscopic term swamps the bending
-stiffness by more than a million, the edge search grows without bound and the attenuation
-loses all its digits (measured on the lab cell: NaN at 1e15 rpm, 46 s for one cell at 1e30).
+(:func:`~dsvib.analysis.stability.check_spin`). The exact kernel works segment by segment
+(its wavenumbers are those of one uniform segment), so it applies the same ratio to the
+lowest pinned-pinned bending frequency of any of its segments, pi^2 / L^2 sqrt(EI / m):
+beyond it the gyroscopic term swamps the segment's bending stiffness by more than a million,
+the edge search grows without bound and the attenuation loses all its digits (measured on
+the lab cell: NaN at 1e15 rpm, 46 s for one cell at 1e30 rpm; the limit there is 1.3e9 rpm,
+for the full-scale pipe of Table 3.3 2e9 rpm).
 """
 
 from __future__ import annotations
@@ -21,12 +22,12 @@ from ...analysis.stability import SPIN_RATIO_LIMIT, ResultError
 __all__ = ["check_segments_spin", "check_spin", "spin_limit_rpm"]
 
 
-def spin_limit_rpm(length, min_bending_stiffness, lateral_mass_total):
-    """The largest |rpm| accepted for a cell of total ``length`` (m), softest EI (N m^2) and
-    total lateral mass (kg): SPIN_RATIO_LIMIT times its reference frequency, in rpm
-    (arrays broadcast)."""
+def spin_limit_rpm(length, bending_stiffness, lateral_mass):
+    """The largest |rpm| accepted for a uniform segment of ``length`` (m), EI (N m^2) and
+    lateral mass per length (kg/m): SPIN_RATIO_LIMIT times its pinned-pinned bending
+    frequency, in rpm (arrays broadcast; a cell's limit is the smallest of its segments')."""
     length = np.asarray(length, dtype=float)
-    ref = np.pi**2 / length**2 * np.sqrt(min_bending_stiffness * length / lateral_mass_total)
+    ref = np.pi**2 / length**2 * np.sqrt(np.asarray(bending_stiffness) / lateral_mass)
     return SPIN_RATIO_LIMIT * ref * 30.0 / np.pi
 
 
@@ -38,19 +39,17 @@ def check_spin(rpm, limit_rpm, name: str = "rpm", what: str = "cell") -> None:
     if worst > lim:
         raise ResultError(
             f"{name}: |rpm| must be <= {lim:.4g} for this {what} ({SPIN_RATIO_LIMIT:.0e} times "
-            f"its lowest pinned-pinned bending frequency); got {worst:.4g} rpm: beyond that "
-            "the exact kernel's bands and attenuation cannot be guaranteed"
+            f"the lowest pinned-pinned bending frequency of its segments); got {worst:.4g} "
+            "rpm: beyond that the exact kernel's bands and attenuation cannot be guaranteed"
         )
 
 
-def check_segments_spin(segs, rpm, name: str = "rpm") -> None:
-    """:func:`check_spin` for one cell given as :class:`~.segments.SegmentWaves` (top down)."""
+def check_segments_spin(segs, rpm, name: str = "rpm", what: str = "cell") -> None:
+    """:func:`check_spin` for :class:`~.segments.SegmentWaves` (plain floats first: this runs
+    on every evaluation)."""
     if rpm == 0.0:
         return
-    length = math.fsum(s.length for s in segs)
-    mass = math.fsum(s.lateral_mass * s.length for s in segs)
-    ei = min(s.bending_stiffness for s in segs)
-    # plain floats first (this runs on every evaluation); the message from check_spin
-    limit = SPIN_RATIO_LIMIT * 30.0 / length**2 * math.sqrt(ei * length / mass) * math.pi
+    scale = SPIN_RATIO_LIMIT * 30.0 * math.pi
+    limit = min(scale / s.length**2 * math.sqrt(s.bending_stiffness / s.lateral_mass) for s in segs)
     if abs(rpm) > limit:
-        check_spin(rpm, spin_limit_rpm(length, ei, mass), name)
+        check_spin(rpm, limit, name, what)
