@@ -10,6 +10,8 @@ missing entry is blank rather than ``NaN``. The helpers here do that formatting 
   renamed to the book's own names (:data:`SOURCE_NAMES`);
 * :func:`rig_comparison_frame` -- a lab-rig comparison table (``records()`` and ``mae()``)
   with its % errors and a mean-absolute-error row;
+* :func:`rig_reference_frame` -- the % difference of each lab-rig model to each reference
+  column (the dissertation's MATLAB model, ANSYS, the experiment), with an MAE row;
 * :func:`quantity` -- a named model parameter with its SI unit, for a table cell.
 
 Only pandas and the objects' own methods are used: the module imports nothing else from
@@ -32,7 +34,15 @@ __all__ = [
     "quantity",
     "rename_sources",
     "rig_comparison_frame",
+    "rig_reference_frame",
 ]
+
+#: How :func:`rig_reference_frame` names the reference columns of a lab-rig table.
+RIG_REFERENCE_NAMES: dict[str, str] = {
+    "dissertation": "MATLAB",
+    "ANSYS": "ANSYS",
+    "experiment": "experiment",
+}
 
 #: The dissertation names two of its sources by the number in its own reference list; the book
 #: names them by their authors (see book/references.bib), so that "[11]" in a table is not
@@ -196,6 +206,57 @@ def rig_comparison_frame(
     out.columns = pd.MultiIndex.from_tuples(list(parts))
     out.loc["MAE (%)"] = pd.Series(mae)
     out.index.name = "mode"
+    return out
+
+
+def rig_reference_frame(
+    table,
+    models: Sequence[str],
+    references: Sequence[str],
+    digits: int = 2,
+) -> pd.DataFrame:
+    """How far each lab-rig model is from each reference column, in %, with an MAE row.
+
+    The companion of :func:`rig_comparison_frame`, whose errors are all against the
+    experiment: here each model is set against the other columns the dissertation prints (its
+    MATLAB model, ANSYS), so that a table says how far it is from every source. Entries the
+    reference does not print are blank; the MAE is over the printed ones.
+
+    Parameters
+    ----------
+    table
+        Anything with ``modes``, ``columns``, ``errors(name, against)`` and
+        ``mae(name, against)`` (a :class:`dsvib.dissertation.rig.comparison.RigTable`).
+    models : sequence of str
+        The model columns (e.g. ``"lab-rig-dissertation"``, ``"lab-rig"``).
+    references : sequence of str
+        The reference columns (``"dissertation"``, ``"ANSYS"``, ``"experiment"``).
+    digits : int
+        Decimals of the percentages.
+
+    Raises
+    ------
+    ValueError
+        If a model or reference is not a column of the table, or no model or reference is
+        given.
+    """
+    columns = tuple(table.columns)
+    for label, names in (("models", models), ("references", references)):
+        if not names:
+            raise ValueError(f"{label} must name at least one column of the table")
+        unknown = [n for n in names if n not in columns]
+        if unknown:
+            raise ValueError(f"{label} {unknown} are not columns of the table; it has {columns}")
+    parts = {}
+    mae = {}
+    for m in models:
+        for ref in references:
+            key = (m, f"vs {RIG_REFERENCE_NAMES.get(ref, ref)} (%)")
+            parts[key] = [fixed_text(x, digits) for x in table.errors(m, ref)]
+            mae[key] = fixed_text(table.mae(m, ref), digits)
+    out = pd.DataFrame(parts, index=pd.Index(list(table.modes), name="mode"))
+    out.columns = pd.MultiIndex.from_tuples(list(parts))
+    out.loc["MAE (%)"] = pd.Series(mae)
     return out
 
 

@@ -226,3 +226,35 @@ def test_live_controls_follow_the_environment(monkeypatch):
     monkeypatch.setenv(book.STATIC_ENV, "yes")
     with pytest.raises(ValueError, match=book.STATIC_ENV):
         book.static_build()
+
+
+class _RefTable:
+    columns = ("experiment", "dissertation", "ANSYS", "lab-rig")
+    modes = ("1", "2")
+    _values = {
+        "experiment": [5.0, 10.0],
+        "dissertation": [4.0, 11.0],
+        "ANSYS": [float("nan"), 10.0],
+        "lab-rig": [4.4, 11.0],
+    }
+
+    def errors(self, name, against):
+        a, b = np.array(self._values[name]), np.array(self._values[against])
+        return 100 * (a - b) / b
+
+    def mae(self, name, against):
+        e = self.errors(name, against)
+        return float(np.mean(np.abs(e[np.isfinite(e)])))
+
+
+def test_rig_reference_frame_sets_each_model_against_each_reference():
+    out = tables.rig_reference_frame(_RefTable(), ["lab-rig"], ["dissertation", "ANSYS"])
+    assert list(out.columns) == [("lab-rig", "vs MATLAB (%)"), ("lab-rig", "vs ANSYS (%)")]
+    assert list(out[("lab-rig", "vs MATLAB (%)")]) == ["10.00", "0.00", "5.00"]
+    # ANSYS does not print mode 1: blank, and the MAE is over the printed entry only
+    assert list(out[("lab-rig", "vs ANSYS (%)")]) == ["", "10.00", "10.00"]
+    assert list(out.index) == ["1", "2", "MAE (%)"]
+    with pytest.raises(ValueError, match="references"):
+        tables.rig_reference_frame(_RefTable(), ["lab-rig"], ["MATLAB"])
+    with pytest.raises(ValueError, match="models"):
+        tables.rig_reference_frame(_RefTable(), [], ["ANSYS"])
