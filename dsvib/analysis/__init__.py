@@ -4,6 +4,7 @@ from .campbell import CampbellResult, campbell
 from .frf import Damping, FRFResult, frequency_response
 from .modal import BucklingError, modal_analysis, natural_frequencies_hz, whirl_ratio
 from .results import ModalResult, Mode
+from .state_space import StateSpaceModes, state_space_modes
 
 __all__ = [
     "BucklingError",
@@ -12,9 +13,11 @@ __all__ = [
     "FRFResult",
     "ModalResult",
     "Mode",
+    "StateSpaceModes",
     "campbell",
     "frequency_response",
     "modal_analysis",
     "natural_frequencies_hz",
+    "state_space_modes",
     "whirl_ratio",
 ]
