@@ -20,6 +20,10 @@ No mesh: cells of uniform segments
     :mod:`dsvib.periodic.exact` (``method="exact"`` of :func:`stop_bands` and
     :func:`complex_band_structure`; ``exact.band_edges_hz``, ``exact.all_band_edges_hz`` and
     ``exact.attenuation`` for optimisers): closed-form segment matrices, edges to ~1e-10.
+Estimates that explain the bands
+    :mod:`dsvib.periodic.estimates`: the pinned span of a tensioned pipe one cell long
+    (the Bragg frequency of bending waves) and the long-wave speed of axial and torsional
+    waves.
 
 The modules are layered cell -> waves -> transfer -> bloch -> bands (complex_bands beside
 bands), with the result objects in :mod:`~dsvib.periodic.results`, which imports no solver;
