@@ -673,3 +673,22 @@ def test_book_example_files_load():
             load_design_text(block, source="book/model-file.md")
         else:
             loads(block, source="book/model-file.md")
+
+
+def test_book_first_example_prints_the_frequencies_the_page_quotes():
+    """book/model-file.md: "dsvib modes on this file prints 1.96, 12.28, 34.39, ... Hz"."""
+    page = Path(__file__).resolve().parents[1] / "book" / "model-file.md"
+    first = page.read_text().split("```toml\n")[1].split("```", 1)[0]
+    quoted = re.search(r"prints the natural frequencies ([\d., ]+)\.\.\. Hz", page.read_text())
+    assert quoted, "the page no longer quotes the frequencies of its first file"
+    expected = [s.strip() for s in quoted.group(1).split(",") if s.strip()]
+    string = loads(first, source="book/model-file.md").string
+    modes = dsvib.modal_analysis(string, count=len(expected))
+    assert [f"{f:.2f}" for f in modes.frequencies_hz] == expected
+    # "its third entry, printed as 34.39 Hz, is the one entry ... dsvib misses by more than the
+    # printed rounding, by less than a thousandth of a hertz"
+    from dsvib.dissertation.chapter2 import table_2_12
+
+    missed = [r for r in table_2_12() if r.case != "exact" and not r.agrees(0.0)]
+    assert [(r.case, r.mode, r.dissertation) for r in missed] == [("n = 14", "3", 34.39)]
+    assert 0.0 < abs(missed[0].dsvib - missed[0].dissertation) - missed[0].rounding < 0.001
