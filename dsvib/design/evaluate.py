@@ -20,10 +20,12 @@ smallest at one of its ends.
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import replace
 
 import numpy as np
 
+from .. import checks
 from ..periodic import UnitCell
 from ..periodic.results import MIN_WIDTH_HZ
 from ..sections import Section
@@ -116,11 +118,27 @@ def build_cell(
 def rpm_grid(spec: DesignSpec, points: int | None = None) -> np.ndarray:
     """The speeds checked (rev/min): ``points`` (default :func:`default_rpm_points`) spread
     evenly over the window, both ends included."""
-    points = default_rpm_points(spec) if points is None else int(points)
+    if points is None:
+        points = default_rpm_points(spec)
+    elif isinstance(points, bool) or not isinstance(points, numbers.Integral):
+        raise TypeError(
+            f"rpm_points must be an integer >= 2, got {type(points).__name__} {points!r}"
+        )
     if points < 2:
-        raise ValueError(f"rpm_points must be >= 2, got {points}")
+        raise ValueError(f"rpm_points must be an integer >= 2, got {points}")
+    points = int(points)
     lo, hi = spec.rpm
     return np.array([lo]) if lo == hi else np.linspace(lo, hi, points)
+
+
+def _grid(spec: DesignSpec, rpm_points, grid) -> np.ndarray:
+    """:func:`rpm_grid`, or the caller's ``grid``: one or more finite speeds >= 0 rev/min."""
+    if grid is None:
+        return rpm_grid(spec, rpm_points)
+    out = np.atleast_1d(checks.finite_array("grid", grid))
+    if out.ndim != 1 or out.size == 0 or (out < 0.0).any():
+        raise ValueError(f"grid must hold one or more speeds >= 0 rev/min; got {grid!r}")
+    return out
 
 
 def evaluate(
@@ -134,7 +152,7 @@ def evaluate(
     ev = evaluate_many(spec, [design], rpm_points, grid)[0]
     if not kernel.batch_supported():
         return ev
-    grid = rpm_grid(spec, rpm_points) if grid is None else np.asarray(grid, dtype=float)
+    grid = _grid(spec, rpm_points, grid)
     probs, labels = [], []
     segs = design_segments(spec, design)
     for family in spec.families:
@@ -202,7 +220,7 @@ def evaluate_many(
     companions in the last bits, and callers that need reproducible bits pass fixed groups
     (the optimiser does).
     """
-    grid = rpm_grid(spec, rpm_points) if grid is None else np.asarray(grid, dtype=float)
+    grid = _grid(spec, rpm_points, grid)
     designs = list(designs)
     if not kernel.batch_supported():
         return [_evaluate_fe(spec, d, grid) for d in designs]

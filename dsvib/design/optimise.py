@@ -15,11 +15,13 @@ whatever runs it. A list of insert materials is searched one material at a time.
 from __future__ import annotations
 
 import itertools
+import numbers
 from dataclasses import replace
 
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
+from .. import checks
 from .candidate import Design
 from .evaluate import added_mass_per_m, evaluate, evaluate_many
 from .pareto import pareto_front
@@ -130,6 +132,27 @@ def _polish(prob: _Problem, best: Evaluation, maxiter: int) -> Evaluation:
     return best
 
 
+def _settings(seed, maxiter, popsize, polish_iter, pareto_points) -> tuple[int, ...]:
+    """The optimiser's integer settings, checked: seed and maxiter and polish_iter >= 0,
+    popsize and pareto_points >= 1."""
+    out = []
+    for name, value, least in (
+        ("seed", seed, 0),
+        ("maxiter", maxiter, 0),
+        ("popsize", popsize, 1),
+        ("polish_iter", polish_iter, 0),
+        ("pareto_points", pareto_points, 1),
+    ):
+        if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+            raise TypeError(
+                f"{name} must be an integer >= {least}, got {type(value).__name__} {value!r}"
+            )
+        if value < least:
+            raise ValueError(f"{name} must be an integer >= {least}, got {value!r}")
+        out.append(int(value))
+    return tuple(out)
+
+
 def _reason(spec: DesignSpec, history: list[Evaluation], best: Evaluation) -> str:
     need = spec.min_attenuation_db_per_cell
     parts = []
@@ -196,6 +219,10 @@ def optimise(
     DesignResult
     """
     spec = load_design(spec)
+    seed, maxiter, popsize, polish_iter, pareto_points = _settings(
+        seed, maxiter, popsize, polish_iter, pareto_points
+    )
+    tol = checks.non_negative("tol", tol)
     mapper = _mapper(executor)
     history: list[Evaluation] = []
     bests = []

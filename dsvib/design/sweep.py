@@ -15,6 +15,7 @@ from concurrent.futures import as_completed
 
 import numpy as np
 
+from .. import checks
 from ..periodic.results import MIN_WIDTH_HZ
 from . import kernel
 from .candidate import Design
@@ -176,6 +177,7 @@ def sweep(
         raise ValueError(f"rpm must be finite speeds >= 0 rev/min; got {rpm!r}")
     if chunksize is None:
         chunksize = max(1, min(32, math.ceil(len(designs) / 8)))
+    chunksize = checks.positive_int("chunksize", chunksize)
     tasks = [(spec, s, designs[s : s + chunksize], rpms) for s in range(0, len(designs), chunksize)]
     if progress is None:
         progress = len(tasks) >= PROGRESS_AFTER

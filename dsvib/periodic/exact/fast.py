@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from typing import Any
 
 import numpy as np
 
@@ -101,7 +102,8 @@ def problems(segs, families, spins, tension: float, om_max, min_width, clip, siz
     each one's. Returns (edges, alphas): lists of (m, 2) arrays in **Hz** and of the
     attenuations (nepers per cell), one per problem."""
     assert _jit is not None
-    e, alpha, status = _jit.cell_problems(
+    run: Any = _jit.cell_problems  # a numba dispatcher: its signature is not typed
+    e, alpha, status = run(
         *_search(segs, [(f, None) for f in families], spins, tension, om_max, min_width, clip),
         np.asarray(sizes, dtype=np.int64),
         np.asarray(omega, dtype=float),
