@@ -167,11 +167,12 @@ def test_full_scale_orders_cannot_be_blocked_in_an_8_5_in_hole():
 
 
 def test_feasible_full_scale_design_checked_through_its_model_file():
-    """The 29-33 Hz design is feasible, and its to_toml() string, read back as a model file
-    and run through the FE Bloch path on a finer speed grid, has the target inside a stop band
-    of both whirls at every speed."""
+    """The 29-33 Hz design (the default search, as `dsvib design` and Chapter 7 run it) is
+    feasible, and its to_toml() string, read back as a model file and run through the FE
+    Bloch path on a finer speed grid, has the target inside a stop band of both whirls at
+    every speed."""
     spec = load_design("full-scale-29-33hz")
-    result = optimise(spec, seed=2, maxiter=6, popsize=5, rpm_points=5, polish_iter=10)
+    result = optimise(spec)
     assert result.feasible, result.reason
     assert result.worst_attenuation_db_per_cell >= spec.min_attenuation_db_per_cell
     assert 0.0 < result.added_mass_kg_per_m < 40.0

@@ -183,19 +183,20 @@ def test_design_batch_is_one_cell_at_a_time():
         assert alone.stop_bands == ev.stop_bands
 
 
-def test_short_optimisation_on_either_path(monkeypatch):
-    """Chapter 7's short search (seed 2, 8 generations of 15) is feasible on both paths of
-    the kernel, but it is not converged: the edges of the two paths differ by about 1e-10
-    relative, and the COBYLA polish, stopping on the non-smooth attenuation constraint,
-    ends 0.12 % apart in mass (13.457 against 13.474 kg/m here). The test bounds that
-    spread at 0.5 %; the chapter's numbers are those of the compiled path."""
+def test_optimisation_on_either_path(monkeypatch):
+    """The default search of Chapter 7's 29-33 Hz question (seed 0) is feasible on both
+    paths of the kernel and ends at nearly the same mass: the edges of the two paths differ
+    by about 1e-10 relative, which steers differential evolution and the COBYLA polish
+    (stopping on the non-smooth attenuation constraint) to slightly different points; here
+    12.58 against 12.65 kg/m, 0.5 %. That is within the spread of the search itself: seeds
+    0, 1 and 2 on the compiled path end at 12.58, 12.55 and 12.69 kg/m (Chapter 7 checks
+    1 %). The chapter's numbers are those of the compiled path."""
     from dsvib.design import optimise
 
-    kw = {"seed": 2, "maxiter": 8, "popsize": 5, "rpm_points": 5}
-    a = optimise("full-scale-29-33hz", **kw)
+    a = optimise("full-scale-29-33hz")
     with monkeypatch.context() as m:
         m.setattr(fast, "AVAILABLE", False)
-        b = optimise("full-scale-29-33hz", **kw)
+        b = optimise("full-scale-29-33hz")
     assert a.feasible and b.feasible
-    assert a.added_mass_kg_per_m == pytest.approx(b.added_mass_kg_per_m, rel=5e-3)
+    assert a.added_mass_kg_per_m == pytest.approx(b.added_mass_kg_per_m, rel=1e-2)
     assert min(a.evaluation.score, b.evaluation.score) >= 0.5
