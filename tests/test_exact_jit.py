@@ -8,10 +8,12 @@ import pytest
 from test_exact_kernel import _fmax, _random_cell
 
 from dsvib.dissertation.chapter3 import full_scale_cell, lab_cell
-from dsvib.periodic import exact, stop_bands
+from dsvib.materials import STEEL
+from dsvib.periodic import UnitCell, exact, stop_bands
 from dsvib.periodic.exact import fast
 from dsvib.periodic.exact.cells import cell_waves
-from dsvib.periodic.exact.precision import waves_precision
+from dsvib.periodic.exact.precision import DOUBLE_RTOL, waves_precision
+from dsvib.sections import Section
 
 
 def test_numba_is_installed():
@@ -73,23 +75,41 @@ def test_full_scale_cell_same_bands_and_stop_bands(monkeypatch):
         np.testing.assert_allclose([x.lower_hz, x.upper_hz], [y.lower_hz, y.upper_hz], rtol=1e-9)
 
 
-def test_lab_cell_needs_extended_and_is_refused(monkeypatch):
-    """The lab cell needs extended precision alone: the compiled path refuses it (usable is
-    False, never called) and the NumPy result comes back unchanged."""
+def test_lab_cell_runs_compiled_in_double(monkeypatch):
+    """The lab cell (stiffness-ratio estimate 2.4e-6) is past the NumPy single-cell
+    threshold (1e-8) but within the batch one (1e-5), which the compiled path uses: it runs
+    compiled, in double, and its edges lie within 1e-6 relative (measured 2.8e-7) of the
+    NumPy path's, which computes it in extended precision."""
     cell = lab_cell()
     segs = cell_waves(cell)
-    dt = waves_precision(segs)
-    assert dt != np.float64 and not fast.usable(segs, dt)
-    # asked for double explicitly, the compiled path takes it (the caller's choice)
-    assert fast.usable(segs, waves_precision(segs, "double"))
+    assert waves_precision(segs) != np.float64  # NumPy alone: extended
+    assert fast.usable(segs, waves_precision(segs, "auto", DOUBLE_RTOL))
     calls = []
     real = fast.band_edges
     monkeypatch.setattr(fast, "band_edges", lambda *a, **k: calls.append(1) or real(*a, **k))
-    a = exact.all_band_edges_hz(cell, 300.0, fmax_hz=1500.0)
-    assert not calls
+    for rpm in (0.0, 1920.0):
+        a = exact.all_band_edges_hz(cell, rpm, fmax_hz=200.0)
+        with monkeypatch.context() as m:
+            m.setattr(fast, "AVAILABLE", False)
+            b = exact.all_band_edges_hz(cell, rpm, fmax_hz=200.0)
+        _assert_same(a, b, rtol=1e-6)
+    assert calls
+
+
+def test_cell_past_the_double_threshold_is_refused(monkeypatch):
+    """A cell whose estimate exceeds 1e-5 (a 1 mm rod carrying 100 mm discs: stiffness
+    ratio ~1e13) is refused by the compiled path and computed in extended precision on the
+    NumPy path, unchanged by numba being there or not."""
+    rod = Section.solid_circle(0.001)
+    disc = Section.solid_circle(0.1)
+    cell = UnitCell.with_insert(0.3, rod, 0.005, disc, STEEL, shaft_elements=40)
+    segs = cell_waves(cell)
+    assert waves_precision(segs, "auto", DOUBLE_RTOL) != np.float64
+    assert not fast.usable(segs, waves_precision(segs, "auto", DOUBLE_RTOL))
+    a = exact.all_band_edges_hz(cell, 300.0, fmax_hz=200.0)
     monkeypatch.setattr(fast, "AVAILABLE", False)
-    b = exact.all_band_edges_hz(cell, 300.0, fmax_hz=1500.0)
-    assert a.keys() == b.keys()
+    b = exact.all_band_edges_hz(cell, 300.0, fmax_hz=200.0)
+    assert a.keys() == b.keys() and any(v.size for v in a.values())
     for k in a:
         np.testing.assert_array_equal(a[k], b[k])
 
@@ -200,3 +220,35 @@ def test_optimisation_on_either_path(monkeypatch):
     assert a.feasible and b.feasible
     assert a.added_mass_kg_per_m == pytest.approx(b.added_mass_kg_per_m, rel=1e-2)
     assert min(a.evaluation.score, b.evaluation.score) >= 0.5
+
+
+@pytest.mark.parametrize("clip", [False, True])
+def test_compiled_batch_equals_numpy_batch(monkeypatch, clip):
+    """batch_band_edges_hz on 40 random pipe-with-insert designs at 0, 120 and 3000 rpm
+    (tension on some): the compiled path (one design at a time) finds the same bands as
+    the NumPy batch, edges within 1e-9 relative, and the same open flags."""
+    from dsvib.materials import STEEL as steel
+
+    rng = np.random.default_rng(11)
+    n = 40
+    designs = exact.SegmentArrays.pipe_with_insert(
+        rng.uniform(2.5, 9.0, n),
+        0.127,
+        0.095,
+        steel,
+        rng.uniform(0.1, 1.5, n),
+        rng.uniform(0.14, 0.216, n),
+        0.095,
+        steel,
+        tension=np.where(rng.random(n) < 0.5, 0.0, rng.uniform(0.0, 4e5, n)),
+    )
+    rpm = [0.0, 120.0, 3000.0]
+    a = exact.batch_band_edges_hz(designs, rpm, fmax_hz=150.0, clip=clip)
+    with monkeypatch.context() as m:
+        m.setattr(fast, "AVAILABLE", False)
+        b = exact.batch_band_edges_hz(designs, rpm, fmax_hz=150.0, clip=clip)
+    assert len(a) == len(b) > 10 * n
+    for name in ("design", "rpm_index", "family", "whirl", "above_fmax"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+    np.testing.assert_allclose(a.lower_hz, b.lower_hz, rtol=1e-9)
+    np.testing.assert_allclose(a.upper_hz, b.upper_hz, rtol=1e-9)

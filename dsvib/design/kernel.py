@@ -27,7 +27,7 @@ from ..periodic import exact as _exact_module
 from ..periodic.exact import fast as _fast
 from ..periodic.exact import kernel as _exact_kernel
 from ..periodic.exact import segments as _exact_segments
-from ..periodic.exact.precision import waves_precision
+from ..periodic.exact.precision import DOUBLE_RTOL, waves_precision
 
 _exact: ModuleType | None = _exact_module
 """The exact kernel (issue 10, item 1). Setting it to None switches
@@ -97,8 +97,9 @@ def segment_waves(length: float, section, material, beam: str = "rayleigh"):
 
 def _dtype_of(segs):
     """The condensation's floating type of one cell: the exact kernel's choice
-    (``waves_precision``: double where its stiffness-ratio estimate says it is safe)."""
-    return waves_precision(segs, "auto")
+    (``waves_precision``: double where its stiffness-ratio estimate says it is safe to
+    :data:`~dsvib.periodic.exact.precision.DOUBLE_RTOL`, as in the kernel's batches)."""
+    return waves_precision(segs, "auto", DOUBLE_RTOL)
 
 
 def batch(

@@ -36,7 +36,7 @@ from ..waves import DEFAULT_FMAX_HZ, normalise_families
 from . import fast
 from .cells import cell_tension, cell_waves
 from .kernel import OMEGA_FLOOR, Problem, classify_t, edges
-from .precision import waves_precision
+from .precision import DOUBLE_RTOL, waves_precision
 
 
 def _problems(cell, rpm, families, beam, added, tension, whirl=WHIRLS, precision="extended"):
@@ -98,8 +98,10 @@ def all_band_edges_hz(
     Both whirl directions are evaluated in one batch. Every band starting below ``fmax_hz``
     is included with its true upper edge. ``precision`` ("auto", "double" or "extended") is
     the floating type of the condensation; "auto" takes double where the cell's stiffness
-    ratio says it is clean to 1e-8 (:data:`~.precision.SINGLE_DOUBLE_RTOL`; a batch accepts
-    more, :func:`~.precision.precision_of`). For many designs or speeds at
+    ratio says it is clean: to 1e-5 on the compiled path (:mod:`.fast`, numba, as a batch,
+    :data:`~.precision.DOUBLE_RTOL`; the lab cell of Table 3.1 then runs in double, 2.8e-7
+    from extended), to 1e-8 on the NumPy path (:data:`~.precision.SINGLE_DOUBLE_RTOL`,
+    where double would cost more regula-falsi steps than it saves). For many designs or speeds at
     once, and to stop following bands at ``fmax_hz``, see :func:`~.batch.batch_band_edges_hz`.
     """
     fmax_hz = checks.positive("fmax_hz", fmax_hz)
@@ -128,7 +130,10 @@ def _compiled_edges_hz(cell, rpm, families, fmax_hz, beam, added, tension, min_w
     cell = as_cell(cell)
     rpm = checks.real("rpm", rpm)
     segs = cell_waves(cell, beam, added)
-    if not fast.usable(segs, waves_precision(segs, precision)):
+    # compiled, double costs no more than extended would (the extra regula-falsi steps near
+    # a round-off-limited edge are cheap), so the batch threshold applies, not the NumPy
+    # single-cell one
+    if not fast.usable(segs, waves_precision(segs, precision, DOUBLE_RTOL)):
         return None
     force = cell_tension(cell, tension)
     spin = abs(rpm_to_rad_s(rpm))

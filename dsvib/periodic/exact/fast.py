@@ -2,9 +2,11 @@
 fall-back and reference.
 
 :func:`usable` says whether a cell may take it: numba importable (:data:`AVAILABLE`), the
-cell double-safe by :func:`.precision.waves_precision` (the lab cell is not: its insert
-makes the condensation cancel more digits than double has, and numba has no long double)
-and no Timoshenko segment. :func:`band_edges` then returns the same edges as
+cell double-safe by :func:`.precision.waves_precision` at
+:data:`~.precision.DOUBLE_RTOL` (eps x stiffness ratio <= 1e-5; the lab cell of Table 3.1,
+estimate 2.4e-6, is, and its compiled double edges lie within 2.8e-7 of the extended
+ones; numba has no long double, so a cell past that runs on the NumPy path in extended
+precision) and no Timoshenko segment. :func:`band_edges` then returns the same edges as
 :func:`.kernel.edges` / :func:`.kernel.edges_flat` (the same algorithm, :mod:`.jit_edges`).
 """
 
@@ -157,3 +159,76 @@ def band_edges(
     if status:
         _too_far(om_max)
     return list(e), list(op)
+
+
+def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> list[tuple]:
+    """The compiled path of :func:`.batch.batch_band_edges_hz` for the designs ``ids`` of the
+    :class:`~.batch.SegmentArrays` ``arrays`` (double-safe, no shear flexibility): one
+    compiled search per design and kind (lateral: every speed x whirl; rods), so a design's
+    bands do not depend on its batch. Returns row chunks as ``batch._lateral`` /
+    ``batch._rods`` do: (design, rpm_index, family, whirl, lower, upper (rad/s), open)."""
+    assert _jit is not None
+    lat = np.stack(
+        [
+            arrays.length,
+            arrays.bending_stiffness,
+            arrays.rotary_inertia,
+            arrays.polar_inertia,
+            arrays.lateral_mass,
+        ],
+        axis=-1,
+    )
+    rods = [f for f in families if f != "lateral"]
+    rod_props = {}
+    for f in rods:
+        k, m = (
+            (arrays.axial_stiffness, arrays.axial_inertia)
+            if f == "axial"
+            else (arrays.torsional_stiffness, arrays.torsional_inertia)
+        )
+        zero = np.zeros_like(k)
+        rod_props[f] = np.stack([arrays.length, np.sqrt(m / k), np.sqrt(k * m), zero, zero], -1)
+    keys, signed = [], []
+    for j, sp in enumerate(spins):
+        dirs = (("forward", sp), ("backward", -sp)) if sp > 0.0 else ((None, 0.0),)
+        for w, s in dirs:
+            keys.append((j, w))
+            signed.append(s)
+    signed_arr = np.asarray(signed, dtype=float)
+    ppp, least = float(_kernel.POINTS_PER_PI), int(_kernel.MIN_POINTS)
+    out: list[list] = [[] for _ in range(7)]
+
+    def add(d, r, fam, whirl, e, op):
+        n = len(e)
+        out[0].append(np.full(n, d))
+        out[1].append(np.full(n, r))
+        out[2].append(np.full(n, fam, dtype=object))
+        out[3].append(np.full(n, whirl, dtype=object))
+        out[4].append(e[:, 0])
+        out[5].append(e[:, 1])
+        out[6].append(np.asarray(op, dtype=bool))
+
+    for d in np.asarray(ids).tolist():
+        tension = float(arrays.tension[d])
+        if "lateral" in families:
+            props = np.repeat(lat[d][None], len(keys), axis=0)
+            e, op, status = _jit.cell_edges(
+                True, props, signed_arr, tension, om_max, min_width, clip, ppp, least
+            )
+            if status:
+                _too_far(om_max)
+            for (j, w), ek, ok in zip(keys, e, op, strict=True):
+                add(d, j, "lateral", w, ek, ok)
+        if rods:
+            props = np.stack([rod_props[f][d] for f in rods])
+            e, op, status = _jit.cell_edges(
+                False, props, np.zeros(len(rods)), 0.0, om_max, min_width, clip, ppp, least
+            )
+            if status:
+                _too_far(om_max)
+            for j in range(len(rpms)):  # the rods do not feel the speed
+                for f, ek, ok in zip(rods, e, op, strict=True):
+                    add(d, j, f, None, ek, ok)
+    if not out[0]:
+        return []
+    return [tuple(np.concatenate(col) for col in out)]

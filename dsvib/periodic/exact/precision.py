@@ -10,10 +10,12 @@ from ..waves import EXTENDED
 
 DOUBLE_RTOL = 1e-5
 """Largest estimated relative edge error (eps_64 x stiffness ratio) accepted in double in a
-batch (where double halves the arithmetic)."""
+batch (where double halves the arithmetic) and on the compiled path (:mod:`.fast`, which
+has no extended type)."""
 SINGLE_DOUBLE_RTOL = 1e-8
-"""The same for one cell (:func:`~dsvib.periodic.exact.all_band_edges_hz`): a lone
-evaluation is bound by per-call overhead, not arithmetic, and the edge functions' round-off
+"""The same for one cell on the NumPy path (:func:`~dsvib.periodic.exact.all_band_edges_hz`
+without numba, or with a Timoshenko segment): a lone NumPy evaluation is bound by per-call
+overhead, not arithmetic, and the edge functions' round-off
 near the lab cell's lowest edge (estimate 2.4e-6) costs regula-falsi steps and a fall-back
 k-section in double (measured 3.6 against 2.5 ms); so only cells that are clean in double
 use it there."""
