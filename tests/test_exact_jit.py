@@ -252,3 +252,28 @@ def test_compiled_batch_equals_numpy_batch(monkeypatch, clip):
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
     np.testing.assert_allclose(a.lower_hz, b.lower_hz, rtol=1e-9)
     np.testing.assert_allclose(a.upper_hz, b.upper_hz, rtol=1e-9)
+
+
+def test_stop_bands_exact_same_with_compiled_edges(monkeypatch):
+    """stop_bands(method="exact") takes its edges from the compiled path where the cell is
+    clean in double (the full-scale cells) and keeps the NumPy edges where it is not (the
+    lab cell: the kL at an edge is read from the edge functions 1e-6 beyond it, and double
+    leaves the lab's lowest edge 5e-7 off, which would misread kL = pi as 0). Either way the
+    bands, their kL and their attenuation equal the NumPy path's: edges within 1e-9."""
+    for cell in (lab_cell(), full_scale_cell(), full_scale_cell(tension=2e5)):
+        for rpm in (0.0, 1920.0):
+            a = stop_bands(cell, rpm=rpm, fmax_hz=500.0, method="exact")
+            with monkeypatch.context() as m:
+                m.setattr(fast, "AVAILABLE", False)
+                b = stop_bands(cell, rpm=rpm, fmax_hz=500.0, method="exact")
+            assert len(a.bands) == len(b.bands) > 0
+            for x, y in zip(a.bands, b.bands, strict=True):
+                assert (x.family, x.whirl) == (y.family, y.whirl)
+                np.testing.assert_allclose(
+                    [x.lower_kl, x.upper_kl], [y.lower_kl, y.upper_kl], rtol=0, atol=1e-6
+                )
+                np.testing.assert_allclose(
+                    [x.lower_hz, x.upper_hz, x.max_attenuation],
+                    [y.lower_hz, y.upper_hz, y.max_attenuation],
+                    rtol=1e-9,
+                )

@@ -36,7 +36,7 @@ from ..waves import DEFAULT_FMAX_HZ, normalise_families
 from . import fast
 from .cells import cell_tension, cell_waves
 from .kernel import OMEGA_FLOOR, Problem, classify_t, edges
-from .precision import DOUBLE_RTOL, waves_precision
+from .precision import DOUBLE_RTOL, SINGLE_DOUBLE_RTOL, waves_precision
 
 
 def _problems(cell, rpm, families, beam, added, tension, whirl=WHIRLS, precision="extended"):
@@ -122,9 +122,12 @@ def all_band_edges_hz(
     return out
 
 
-def _compiled_edges_hz(cell, rpm, families, fmax_hz, beam, added, tension, min_w, precision, whirl):
+def _compiled_edges_hz(
+    cell, rpm, families, fmax_hz, beam, added, tension, min_w, precision, whirl, rtol=DOUBLE_RTOL
+):
     """:func:`all_band_edges_hz` on the compiled path (:mod:`.fast`), or None where the cell
-    may not take it (numba missing, extended precision needed, Timoshenko segments)."""
+    may not take it (numba missing, extended precision needed at ``rtol``, Timoshenko
+    segments)."""
     if not fast.AVAILABLE:
         return None
     cell = as_cell(cell)
@@ -133,7 +136,7 @@ def _compiled_edges_hz(cell, rpm, families, fmax_hz, beam, added, tension, min_w
     # compiled, double costs no more than extended would (the extra regula-falsi steps near
     # a round-off-limited edge are cheap), so the batch threshold applies, not the NumPy
     # single-cell one
-    if not fast.usable(segs, waves_precision(segs, precision, DOUBLE_RTOL)):
+    if not fast.usable(segs, waves_precision(segs, precision, rtol)):
         return None
     force = cell_tension(cell, tension)
     spin = abs(rpm_to_rad_s(rpm))
@@ -260,13 +263,25 @@ def stop_bands(
     ``"exact"``), with the kL at each edge and the largest attenuation inside (41 samples)."""
     fmax_hz = checks.positive("fmax_hz", fmax_hz)
     min_w = hz_to_rad_s(checks.non_negative("min_width_hz", min_width_hz))
-    cell, rpm, probs = _problems(cell, rpm, families, **_kw(kwargs))
+    kw = _kw(kwargs)
+    cell, rpm, probs = _problems(cell, rpm, families, **kw)
+    # the edges on the compiled path where the cell is clean in double even for the NumPy
+    # single-cell test (the kL at each edge is read from the edge functions just at and 1e-6
+    # beyond the edge, which needs the edge closer than double gives the lab cell: 5e-7
+    # there); the kL and the attenuation inside stay on the NumPy path, one pass each
+    fast_edges = _compiled_edges_hz(
+        cell, rpm, families, fmax_hz, kw["beam"], kw["added"], kw["tension"], min_w, "auto",
+        WHIRLS, SINGLE_DOUBLE_RTOL,
+    )  # fmt: skip
     bands = []
     frac = np.linspace(0.02, 0.98, 41)
     for prob, keys in probs:
-        for p, (key, e) in enumerate(
-            zip(keys, edges(prob, hz_to_rad_s(fmax_hz), min_w), strict=True)
-        ):
+        found = (
+            edges(prob, hz_to_rad_s(fmax_hz), min_w)
+            if fast_edges is None
+            else [hz_to_rad_s(fast_edges[k]) for k in keys]
+        )
+        for p, (key, e) in enumerate(zip(keys, found, strict=True)):
             if not e.size:
                 continue
             kls = _edge_kls(prob, p, e.ravel()).reshape(-1, 2)
