@@ -14,6 +14,7 @@ the dissertation's Table 3.3):
 from __future__ import annotations
 
 import math
+from typing import cast
 
 from .. import checks
 from .cell import UnitCell
@@ -79,7 +80,7 @@ def long_wave_speed(cell: UnitCell, family: str) -> float:
         if family == "axial":
             stiff, per_m = mat.youngs_modulus * sec.area, mat.density * sec.area
         else:
-            stiff = mat.shear_modulus * sec.torsion_constant
+            stiff = cast(float, mat.shear_modulus) * sec.torsion_constant  # set by Material
             per_m = mat.density * sec.polar_second_moment
         compliance += seg.length / stiff
         inertia += per_m * seg.length
