@@ -7,7 +7,10 @@ response shows where it actually does. The helpers here read that off:
   string's response lies more than a threshold below the conventional string's;
 * :func:`circular_receptance_db` -- the forward and backward whirl parts of a lateral response
   to a force in one plane, :math:`H_v \\pm i H_w`;
-* :func:`compare_ranges` -- frequency ranges set against a reference range, in percent.
+* :func:`compare_ranges` -- frequency ranges set against a reference range, in percent;
+* :func:`band_levels` -- the largest response of each string in the middle of each stop band,
+  and how far the periodic string lies below the conventional one there;
+* :func:`peak_between` -- the largest response in a frequency range, and where it is.
 """
 
 from __future__ import annotations
@@ -20,7 +23,13 @@ import pandas as pd
 from . import checks as _checks
 from .analysis import frequency_response
 
-__all__ = ["blocked_range", "circular_receptance_db", "compare_ranges"]
+__all__ = [
+    "band_levels",
+    "blocked_range",
+    "circular_receptance_db",
+    "compare_ranges",
+    "peak_between",
+]
 
 
 def blocked_range(hz, drop_db, threshold_db: float = 40.0) -> tuple[float, float]:
@@ -144,3 +153,88 @@ def compare_ranges(
     df[hi_name] = 100.0 * (df["upper (Hz)"].astype(float) / ref_hi - 1.0)
     df["largest |difference| (%)"] = df[[lo_name, hi_name]].abs().max(axis=1)
     return df.set_index(list(index))
+
+
+def _levels_on_grid(hz, level_db, name: str) -> tuple[np.ndarray, np.ndarray]:
+    hz = _checks.finite_array("hz", hz, ndim=1)
+    level = _checks.finite_array(name, level_db, ndim=1)
+    if level.shape != hz.shape:
+        raise ValueError(
+            f"{name} must have one value per frequency of hz ({hz.size}), got {level.size}"
+        )
+    return hz, level
+
+
+def band_levels(hz, conventional_db, periodic_db, bands, middle: float = 0.5) -> pd.DataFrame:
+    """The largest response of both strings in the middle of each stop band, in dB.
+
+    Parameters
+    ----------
+    hz : array_like
+        The frequency grid (Hz) of both responses.
+    conventional_db, periodic_db : array_like
+        The responses (dB) of the conventional and the periodic string on ``hz``.
+    bands : iterable of StopBand
+        The stop bands of the cell; a band that does not close inside the grid is left out.
+    middle : float
+        The share of each band's width that is searched, centred in the band (0.5: the middle
+        half, away from the edges, where the finite string's resonances sit).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per band, indexed by its edges ("lower–upper", Hz): the largest level of
+        each string there and "periodic − conventional (dB)".
+
+    Raises
+    ------
+    ValueError
+        If the responses do not match the grid, are not finite, or ``middle`` is not in
+        (0, 1], or the middle of a band holds no grid point.
+    """
+    hz, conv = _levels_on_grid(hz, conventional_db, "conventional_db")
+    _, per = _levels_on_grid(hz, periodic_db, "periodic_db")
+    middle = _checks.positive("middle", middle)
+    if middle > 1.0:
+        raise ValueError(f"middle must be in (0, 1], got {middle!r}")
+    rows = []
+    for b in bands:
+        if b.upper_hz > hz[-1]:
+            continue
+        margin = 0.5 * (1.0 - middle) * b.width_hz
+        inside = (hz > b.lower_hz + margin) & (hz < b.upper_hz - margin)
+        if not inside.any():
+            raise ValueError(
+                f"the grid has no frequency in the middle of the band "
+                f"{b.lower_hz:.2f}–{b.upper_hz:.2f} Hz; refine hz"
+            )
+        rows.append(
+            {
+                "band (Hz)": f"{b.lower_hz:.2f}–{b.upper_hz:.2f}",
+                "conventional (dB)": float(conv[inside].max()),
+                "periodic (dB)": float(per[inside].max()),
+            }
+        )
+    out = pd.DataFrame(rows, columns=["band (Hz)", "conventional (dB)", "periodic (dB)"])
+    out = out.set_index("band (Hz)")
+    out["periodic − conventional (dB)"] = out["periodic (dB)"] - out["conventional (dB)"]
+    return out
+
+
+def peak_between(hz, level_db, lower_hz: float, upper_hz: float) -> tuple[float, float]:
+    """``(frequency, level)`` of the largest ``level_db`` strictly between the two frequencies.
+
+    Raises
+    ------
+    ValueError
+        If the range is empty, inverted, or holds no frequency of the grid.
+    """
+    hz, level = _levels_on_grid(hz, level_db, "level_db")
+    lo, hi = _checks.real("lower_hz", lower_hz), _checks.real("upper_hz", upper_hz)
+    if not lo < hi:
+        raise ValueError(f"lower_hz must be below upper_hz, got {lo!r} and {hi!r}")
+    inside = (hz > lo) & (hz < hi)
+    if not inside.any():
+        raise ValueError(f"no frequency of hz lies between {lo:g} and {hi:g} Hz")
+    i = int(np.argmax(np.where(inside, level, -np.inf)))
+    return float(hz[i]), float(level[i])

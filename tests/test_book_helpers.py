@@ -8,7 +8,7 @@ import plotly.io as pio
 import pytest
 
 from dsvib import book, figures, tables
-from dsvib.blocking import blocked_range, compare_ranges
+from dsvib.blocking import band_levels, blocked_range, compare_ranges, peak_between
 
 # --------------------------------------------------------------------------- dsvib.tables
 
@@ -258,3 +258,40 @@ def test_rig_reference_frame_sets_each_model_against_each_reference():
         tables.rig_reference_frame(_RefTable(), ["lab-rig"], ["MATLAB"])
     with pytest.raises(ValueError, match="models"):
         tables.rig_reference_frame(_RefTable(), [], ["ANSYS"])
+
+
+class _PlainBand:
+    def __init__(self, lower_hz, upper_hz):
+        self.lower_hz, self.upper_hz = lower_hz, upper_hz
+        self.width_hz = upper_hz - lower_hz
+
+
+def test_band_levels_reads_the_middle_of_each_band():
+    hz = np.linspace(0.0, 100.0, 1001)
+    conv = np.full_like(hz, -50.0)
+    per = np.where((hz > 20) & (hz < 40), -120.0, -50.0)
+    per[(hz > 20) & (hz < 24)] = -60.0  # near the edge: outside the middle half, ignored
+    out = band_levels(hz, conv, per, [_PlainBand(20.0, 40.0), _PlainBand(90.0, 130.0)])
+    assert list(out.index) == ["20.00–40.00"]  # the second band does not close in the grid
+    row = out.loc["20.00–40.00"]
+    assert row["periodic (dB)"] == -120.0 and row["periodic − conventional (dB)"] == -70.0
+    assert band_levels(hz, conv, per, [_PlainBand(20.0, 40.0)], middle=1.0).iloc[0, 1] == -60.0
+    with pytest.raises(ValueError, match="middle"):
+        band_levels(hz, conv, per, [_PlainBand(20.0, 40.0)], middle=1.5)
+    with pytest.raises(ValueError, match="periodic_db"):
+        band_levels(hz, conv, per[:-1], [_PlainBand(20.0, 40.0)])
+    with pytest.raises(ValueError, match="refine hz"):
+        band_levels(hz, conv, per, [_PlainBand(20.0, 20.05)])
+
+
+def test_peak_between_finds_the_largest_level_in_the_open_range():
+    hz = np.linspace(0.0, 10.0, 101)
+    level = -np.abs(hz - 7.0)
+    assert peak_between(hz, level, 2.0, 6.0) == pytest.approx((5.9, -1.1))
+    assert peak_between(hz, level, 2.0, 9.0) == pytest.approx((7.0, 0.0))
+    with pytest.raises(ValueError, match="lower_hz"):
+        peak_between(hz, level, 6.0, 2.0)
+    with pytest.raises(ValueError, match="no frequency"):
+        peak_between(hz, level, 2.01, 2.05)
+    with pytest.raises(ValueError, match="level_db"):
+        peak_between(hz, level[:5], 2.0, 6.0)

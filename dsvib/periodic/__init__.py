@@ -49,7 +49,13 @@ from .results import (
     StopBand,
     StopBands,
 )
-from .transfer import FaceStiffness, bloch_multipliers, face_stiffness, transfer_matrices
+from .transfer import (
+    FaceStiffness,
+    bloch_multipliers,
+    face_stiffness,
+    reciprocity_error,
+    transfer_matrices,
+)
 from .waves import WaveProblem, wave_problems
 
 __all__ = [
@@ -75,6 +81,7 @@ __all__ = [
     "dispersion",
     "face_stiffness",
     "kl_grid",
+    "reciprocity_error",
     "stop_band_edges_hz",
     "stop_bands",
     "stop_bands_from_dispersion",

@@ -336,3 +336,27 @@ def bloch_multipliers(face: FaceStiffness) -> np.ndarray:
         lam = la.eigvals(lhs, rhs)
         out[j] = lam[np.argsort(np.abs(lam))]
     return out
+
+
+def reciprocity_error(multipliers) -> float:
+    """Largest ``|lambda_j lambda_j' - 1|`` over the reciprocal pairs of one frequency.
+
+    The multipliers of a symmetric cell come in pairs ``lambda, 1/lambda``; sorted by
+    modulus, the j-th smallest pairs with the j-th largest. In exact arithmetic the result is
+    zero, so it measures how many digits a route to the multipliers kept (Chapter 3 of the
+    book compares ``eig`` of :func:`transfer_matrices` with :func:`bloch_multipliers`).
+
+    Raises
+    ------
+    ValueError
+        If ``multipliers`` is not a one-dimensional array of an even number (at least two)
+        of finite values.
+    """
+    lam = np.asarray(multipliers, dtype=complex)
+    if lam.ndim != 1 or lam.size < 2 or lam.size % 2 or not np.all(np.isfinite(lam)):
+        raise ValueError(
+            "multipliers must be a 1-D array of an even number (>= 2) of finite values, "
+            f"got shape {lam.shape}"
+        )
+    lam = lam[np.argsort(np.abs(lam))]
+    return float(np.abs(lam * lam[::-1] - 1.0).max())
