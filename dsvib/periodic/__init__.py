@@ -40,7 +40,7 @@ from .bands import stop_band_edges_hz, stop_bands, stop_bands_from_dispersion
 from .bloch import bloch_frequencies_hz, dispersion, kl_grid
 from .cell import FAMILIES, WHIRLS, FamilyMatrices, UnitCell
 from .complex_bands import ComplexBandStructure, WaveAttenuation, complex_band_structure
-from .reduced import BlochMatrices, bloch_matrices
+from .reduced import BlochMatrices, BlochModes, bloch_matrices, bloch_modes
 from .results import (
     DB_PER_NEPER,
     MIN_WIDTH_HZ,
@@ -64,6 +64,7 @@ __all__ = [
     "MIN_WIDTH_HZ",
     "WHIRLS",
     "BlochMatrices",
+    "BlochModes",
     "ComplexBandStructure",
     "DispersionCurves",
     "DispersionResult",
@@ -76,6 +77,7 @@ __all__ = [
     "WaveProblem",
     "bloch_frequencies_hz",
     "bloch_matrices",
+    "bloch_modes",
     "bloch_multipliers",
     "complex_band_structure",
     "dispersion",

@@ -96,3 +96,52 @@ def _eig_frequencies(bm: BlochMatrices, spin: float) -> np.ndarray:
     w = la.eigh(a, b, eigvals_only=True)
     w = w[w > 0] if spin > 0 else -w[w < 0]
     return np.sort(np.concatenate([roots0, w]))
+
+
+@dataclass(frozen=True)
+class BlochModes:
+    """Bloch modes of a cell at rest at one kL, with their shapes over the whole cell.
+
+    Attributes
+    ----------
+    kl : float
+    family : str
+    frequencies_hz : ndarray (count,)
+        Ascending.
+    shapes : ndarray (n_dofs, count), complex
+        Each mode on every DOF of the cell, node by node (``dofs_per_node`` per node; for the
+        lateral family the displacement and its slope), the lower face included
+        (``delta_L = e^{-ikL} delta_U``).
+    dofs_per_node : int
+    """
+
+    kl: float
+    family: str
+    frequencies_hz: np.ndarray
+    shapes: np.ndarray = field(repr=False)
+    dofs_per_node: int
+
+
+def bloch_modes(cell, kl: float, family: str = "lateral", count: int = 6) -> BlochModes:
+    """The ``count`` lowest Bloch modes of the cell at rest at ``kl`` (dense, Eq. 3.20).
+
+    Raises
+    ------
+    ValueError
+        If ``kl`` is not finite or ``count`` is not a positive integer no larger than the
+        number of independent DOFs.
+    """
+    bm = bloch_matrices(cell, kl, family)
+    count = checks.positive_int("count", count)
+    n = bm.mass.shape[0]
+    if count > n:
+        raise ValueError(f"count must be at most the {n} independent DOFs of the cell, got {count}")
+    lam, vecs = la.eigh(bm.stiffness, bm.mass, subset_by_index=[0, count - 1])
+    d = bm.transformation.shape[0] - bm.transformation.shape[1]
+    return BlochModes(
+        kl=bm.kl,
+        family=family,
+        frequencies_hz=np.sqrt(np.clip(lam, 0.0, None)) / (2 * np.pi),
+        shapes=bm.transformation @ vecs,
+        dofs_per_node=d,
+    )
