@@ -21,6 +21,7 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[book,test]'
+	$(PY) -m dsvib.periodic.exact.warmup
 	touch $(STAMP)
 
 assets: $(STAMP)

@@ -61,6 +61,10 @@ def main(argv=None) -> int:
     port = 8866
     if args[:1] == ["--port"] and len(args) >= 2:
         port, args = int(args[1]), args[2:]
+    # compile (or load) the exact kernel's numba code before the first page asks for it
+    subprocess.call(
+        [sys.executable, "-m", "dsvib.periodic.exact.warmup"], cwd=ROOT, env=environment()
+    )
     return subprocess.call(command(port, args), cwd=ROOT, env=environment())
 
 

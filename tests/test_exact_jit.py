@@ -277,3 +277,13 @@ def test_stop_bands_exact_same_with_compiled_edges(monkeypatch):
                     [y.lower_hz, y.upper_hz, y.max_attenuation],
                     rtol=1e-9,
                 )
+
+
+def test_warm_up_reaches_every_compiled_entry():
+    """warm_up (run by `make` after installing and by app/serve.py) calls each compiled
+    entry point; afterwards each dispatcher holds a compiled signature."""
+    from dsvib.periodic.exact import jit_edges
+
+    assert fast.warm_up() >= 0.0
+    for fn in (jit_edges.cell_edges, jit_edges.attenuation, jit_edges.cell_problems):
+        assert fn.signatures, fn

@@ -232,3 +232,33 @@ def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> l
     if not out[0]:
         return []
     return [tuple(np.concatenate(col) for col in out)]
+
+
+def warm_up() -> float:
+    """Compile (or load from numba's cache) every compiled entry point on a small cell, so
+    that the first real call does not pay for it; returns the seconds it took (about 20 s
+    the first time on a checkout, well under 1 s once cached). A no-op without numba."""
+    import time
+
+    from ...assembly import Segment
+    from ...materials import STEEL
+    from ...sections import Section
+    from .segments import SegmentWaves
+
+    start = time.perf_counter()
+    if _jit is None:
+        return 0.0
+    segs = tuple(
+        SegmentWaves.of(Segment(length, Section.hollow_circle(od, 0.095), STEEL))
+        for length, od in ((2.8, 0.127), (0.3, 0.2))
+    )
+    om = 2.0 * np.pi * np.array([5.0, 20.0])
+    for fams, spins in (
+        (("lateral", "lateral"), [1.0, -1.0]),
+        (("axial", "torsional"), [0.0, 0.0]),
+    ):
+        keys = [(f, None) for f in fams]
+        band_edges(segs, keys, spins, 0.0, 2.0 * np.pi * 50.0, 0.01)
+        attenuation(segs, keys, spins, 0.0, np.array([0, 1]), om)
+        problems(segs, fams, spins, 0.0, 2.0 * np.pi * 50.0, 0.01, True, [1, 1], om)
+    return time.perf_counter() - start
