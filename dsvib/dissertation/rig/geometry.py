@@ -62,13 +62,18 @@ so the first insert sits at the very top of the rod (inside the chuck's grip).
 """
 
 
+INSERT_SECTIONS = ("solid", "annular")
+"""The two readings of an insert-carrying piece of rod (see :class:`RigGeometry`)."""
+
+
 @dataclass(frozen=True)
 class RigGeometry:
     """Dimensions and material of the laboratory string (Table 3.1).
 
-    All lengths in m. ``insert_bore`` is the insert's inner diameter; the section of an
-    insert-carrying piece of rod is the insert plus the rod through its bore, i.e. a solid
-    disc of ``insert_diameter`` when the bore equals the rod diameter (the default).
+    All lengths in m. ``insert`` says what section a piece of rod carrying an insert has:
+    ``"solid"`` (the default), the insert plus the rod through its bore, a solid disc of
+    ``insert_diameter``; ``"annular"``, the printed ring (``insert_diameter`` /
+    ``rod_diameter``) alone, as :func:`dsvib.dissertation.chapter3.lab_cell` reads it too.
     """
 
     rod_length: float = ROD_LENGTH
@@ -77,8 +82,10 @@ class RigGeometry:
     insert_diameter: float = INSERT_DIAMETER
     n_inserts: int = N_INSERTS
     material: Material = field(default=LAB_MATERIAL)
+    insert: str = "solid"
 
     def __post_init__(self):
+        checks.choice("insert", self.insert, INSERT_SECTIONS)
         for name in ("rod_length", "rod_diameter", "insert_length", "insert_diameter"):
             object.__setattr__(self, name, checks.positive(name, getattr(self, name)))
         object.__setattr__(self, "n_inserts", checks.positive_int("n_inserts", self.n_inserts))
@@ -103,14 +110,17 @@ class RigGeometry:
 
     @property
     def insert_section(self) -> Section:
-        """The rod with an insert on it: a solid disc (insert plus the rod in its bore)."""
+        """The rod with an insert on it: a solid disc (insert plus the rod in its bore), or
+        the ring alone with ``insert="annular"``."""
+        if self.insert == "annular":
+            return Section.hollow_circle(self.insert_diameter, self.rod_diameter)
         return Section.solid_circle(self.insert_diameter)
 
     @property
     def insert_mass(self) -> float:
-        """Mass of one insert (without the rod in its bore), kg (about 0.103 kg)."""
-        s = self.insert_section.area - self.shaft_section.area
-        return self.material.density * s * self.insert_length
+        """Mass of one insert (the ring, without the rod in its bore), kg (about 0.103 kg)."""
+        ring = Section.hollow_circle(self.insert_diameter, self.rod_diameter).area
+        return self.material.density * ring * self.insert_length
 
     @property
     def rod_mass(self) -> float:
