@@ -31,7 +31,7 @@ from ..periodic import UnitCell
 from ..sections import Section
 from .candidate import Design
 from .kernel import mesh_elements
-from .materials import DESIGN_MATERIALS, design_material
+from .materials import design_material
 
 INCH = 0.0254
 RANGE_2_JOINT_LENGTH = 30.0 * 12.0 * INCH
@@ -133,34 +133,18 @@ def drill_pipe(name: str) -> DrillPipe:
     return DRILL_PIPES[name]
 
 
-def check_insert(
-    insert, pipe_outer_diameter: float, name: str = "design", cell: bool = True
-) -> None:
-    """TypeError/ValueError naming ``name.field`` unless ``insert`` is a
-    :class:`~dsvib.design.Design` whose insert fits on a pipe of this outer diameter (m):
-    finite sizes, 0 <= inner < outer diameter, outer >= the pipe's, 0 < insert length <
-    cell length (with ``cell``)."""
+def check_insert(insert, pipe_outer_diameter: float, name: str = "design") -> None:
+    """TypeError/ValueError naming ``name`` unless ``insert`` is a
+    :class:`~dsvib.design.Design` (which checks its own sizes and material) whose insert fits
+    on a pipe of this outer diameter (m): outer diameter >= the pipe's, as a design file's
+    bounds require."""
     if not isinstance(insert, Design):
         raise TypeError(f"{name} must be a dsvib.design.Design, got {type(insert).__name__}")
-    _checks.choice(f"{name}.insert_material", insert.insert_material, DESIGN_MATERIALS)
-    for f in ("insert_outer_diameter", "insert_length", *(("cell_length",) if cell else ())):
-        _checks.positive(f"{name}.{f}", getattr(insert, f))
-    di = _checks.non_negative(f"{name}.insert_inner_diameter", insert.insert_inner_diameter)
     od = insert.insert_outer_diameter
-    if di >= od:
-        raise ValueError(
-            f"{name}.insert_inner_diameter must be smaller than {name}.insert_outer_diameter "
-            f"({od:g} m); got {di:g} m"
-        )
     if od < pipe_outer_diameter:
         raise ValueError(
             f"{name}.insert_outer_diameter must be >= the pipe's outer diameter "
             f"({pipe_outer_diameter:g} m); got {od:g} m"
-        )
-    if cell and insert.insert_length >= insert.cell_length:
-        raise ValueError(
-            f"{name}.insert_length must be shorter than {name}.cell_length "
-            f"({insert.cell_length:g} m); got {insert.insert_length:g} m"
         )
 
 
@@ -196,7 +180,7 @@ def joint_cell(
     if insert is None:
         segs = (seg(body, ps, STEEL, "pipe"), tj)
     else:
-        check_insert(insert, pipe.outer_diameter, "insert", cell=False)
+        check_insert(insert, pipe.outer_diameter, "insert")
         li = insert.insert_length
         if li >= body:
             raise ValueError(

@@ -20,6 +20,10 @@ No mesh: cells of uniform segments
     :mod:`dsvib.periodic.exact` (``method="exact"`` of :func:`stop_bands` and
     :func:`complex_band_structure`; ``exact.band_edges_hz``, ``exact.all_band_edges_hz`` and
     ``exact.attenuation`` for optimisers): closed-form segment matrices, edges to ~1e-10.
+Estimates that explain the bands
+    :mod:`dsvib.periodic.estimates`: the pinned span of a tensioned pipe one cell long
+    (the Bragg frequency of bending waves) and the long-wave speed of axial and torsional
+    waves.
 
 The modules are layered cell -> waves -> transfer -> bloch -> bands (complex_bands beside
 bands), with the result objects in :mod:`~dsvib.periodic.results`, which imports no solver;
@@ -36,7 +40,7 @@ from .bands import stop_band_edges_hz, stop_bands, stop_bands_from_dispersion
 from .bloch import bloch_frequencies_hz, dispersion, kl_grid
 from .cell import FAMILIES, WHIRLS, FamilyMatrices, UnitCell
 from .complex_bands import ComplexBandStructure, WaveAttenuation, complex_band_structure
-from .reduced import BlochMatrices, bloch_matrices
+from .reduced import BlochMatrices, BlochModes, bloch_matrices, bloch_modes
 from .results import (
     DB_PER_NEPER,
     MIN_WIDTH_HZ,
@@ -45,7 +49,13 @@ from .results import (
     StopBand,
     StopBands,
 )
-from .transfer import FaceStiffness, bloch_multipliers, face_stiffness, transfer_matrices
+from .transfer import (
+    FaceStiffness,
+    bloch_multipliers,
+    face_stiffness,
+    reciprocity_error,
+    transfer_matrices,
+)
 from .waves import WaveProblem, wave_problems
 
 __all__ = [
@@ -54,6 +64,7 @@ __all__ = [
     "MIN_WIDTH_HZ",
     "WHIRLS",
     "BlochMatrices",
+    "BlochModes",
     "ComplexBandStructure",
     "DispersionCurves",
     "DispersionResult",
@@ -66,11 +77,13 @@ __all__ = [
     "WaveProblem",
     "bloch_frequencies_hz",
     "bloch_matrices",
+    "bloch_modes",
     "bloch_multipliers",
     "complex_band_structure",
     "dispersion",
     "face_stiffness",
     "kl_grid",
+    "reciprocity_error",
     "stop_band_edges_hz",
     "stop_bands",
     "stop_bands_from_dispersion",

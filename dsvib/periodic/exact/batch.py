@@ -32,6 +32,7 @@ from ...units import hz_to_rad_s, rpm_to_rad_s
 from ..cell import FAMILIES, WHIRLS, UnitCell, as_cell
 from ..results import MIN_WIDTH_HZ
 from ..waves import DEFAULT_FMAX_HZ, EXTENDED, normalise_families
+from . import fast
 from .batch_edges import BatchEdges, broadcast_named
 from .cells import cell_tension, cell_waves
 from .kernel import Problem, edges_flat
@@ -261,8 +262,14 @@ def batch_band_edges_hz(
     om_max = hz_to_rad_s(fmax_hz)
     spins = np.abs(rpm_to_rad_s(rpms))
     rows = []  # (design, rpm_index, family, whirl, lo, hi, open) chunks
+    compiled = np.zeros(prec.size, dtype=bool)
+    if fast.AVAILABLE:  # double designs rigid in shear: compiled, one design at a time
+        compiled = (prec == "double") & np.all(designs.shear_stiffness == 0.0, axis=1)
+        rows += fast.batch_rows(
+            designs, np.flatnonzero(compiled), rpms, spins, fams, om_max, min_w, clip
+        )
     for kind in ("double", "extended"):
-        ids = np.flatnonzero(prec == kind)
+        ids = np.flatnonzero((prec == kind) & ~compiled)
         if not ids.size:
             continue
         dt = np.float64 if kind == "double" else EXTENDED
