@@ -168,6 +168,9 @@ CASES = [
      ["fmax_hz must be >=", "Hz"]),
     ("batch fmax tiny", lambda: batch_band_edges_hz(_arrays(), fmax_hz=1e-300), ValueError,
      ["fmax_hz must be >=", "Hz"]),
+    ("added mass huge", lambda: stop_bands(_cell(), fmax_hz=100,
+                                           lateral_added_mass_per_length=1e30),
+     ValueError, ["fmax_hz = 100 Hz is too high", "lateral mass"]),
     ("cell as text", lambda: all_band_edges_hz("abc"), TypeError, ["cell must be a UnitCell"]),
     # ---- SegmentArrays and the batch
     ("arrays shape", lambda: SegmentArrays(**_fields(lateral_mass=np.ones((3, 5)))),

@@ -54,6 +54,13 @@ def check_phase(segs, rpm: float, tension: float, hz_max: float, name: str) -> N
     phase = max(bend, w * axial, w * torsion)
     if not phase <= PHASE_LIMIT:
         f_lim = PHASE_LIMIT / (2.0 * math.pi * max(axial, torsion))
+        if f_lim > hz_max:  # the rods are fine: the bending waves are too short
+            raise ValueError(
+                f"{name} = {hz_max:.3g} Hz is too high for this cell's bending waves: they "
+                f"take {phase:.3g} rad to cross it (more than {PHASE_LIMIT:.0e} rad: sines "
+                "and cosines of larger phases lose their digits); its lateral mass per "
+                "length is extreme for its bending stiffness"
+            )
         raise ValueError(
             f"{name} must be below about {f_lim:.3g} Hz for this cell (where a wave takes "
             f"{PHASE_LIMIT:.0e} rad to cross it: sines and cosines of larger phases lose "
