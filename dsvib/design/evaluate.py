@@ -177,7 +177,7 @@ def design_segments(spec: DesignSpec, design: Design, section: Section | None = 
     imat = design_material(design.insert_material)
     ins = insert_section(design) if section is None else section
     return (
-        replace(_pipe_waves(spec.pipe), length=design.cell_length - design.insert_length),
+        _pipe_waves(spec.pipe).with_length(design.cell_length - design.insert_length),
         kernel.segment_waves(design.insert_length, ins, imat),
     )
 

@@ -136,8 +136,8 @@ def batch(
     """
     out: list[Any] = [None] * len(problems)
     groups: dict[tuple[bool, int, Any], list[int]] = {}
-    # the compiled path, one cell (and within it lateral / rods) at a time
-    compiled: dict[tuple[int, bool], list[int]] = {}
+    # the compiled path, one cell at a time (its lateral and rod problems in one call)
+    compiled: dict[int, list[int]] = {}
     seen: dict[int, tuple[Any, bool]] = {}
     for i, (segs, family, _) in enumerate(problems):
         if id(segs) not in seen:
@@ -146,13 +146,11 @@ def batch(
         dtype, fast = seen[id(segs)]
         lateral = family == "lateral"
         if fast:
-            compiled.setdefault((id(segs), lateral), []).append(i)
+            compiled.setdefault(id(segs), []).append(i)
         else:
             groups.setdefault((lateral, len(segs), dtype), []).append(i)
     for sub in compiled.values():
-        for i, res in zip(
-            sub, _compiled(problems, sub, hz, tension, fmax_hz, min_width_hz, clip), strict=True
-        ):
+        for i, res in _compiled(problems, sub, hz, tension, fmax_hz, min_width_hz, clip):
             out[i] = res
     k = _exact_kernel
     two_pi = 2.0 * math.pi
@@ -197,20 +195,19 @@ def batch(
 def _compiled(problems, idx, hz, tension, fmax_hz, min_width_hz, clip):
     """:func:`batch` of the problems ``idx`` of one cell on the compiled path of the exact
     kernel (``dsvib.periodic.exact.fast``: the same edge search, float64, no NumPy per-call
-    overhead): (edges Hz, attenuation) of each. The problems share one frequency grid (as
-    a batch does on the NumPy path), so a design's result depends on that design alone."""
+    overhead): (index, (edges Hz, attenuation)) of each. The lateral problems share one
+    frequency grid, the rods another (as a batch does on the NumPy path), so a design's
+    result depends on that design alone."""
     two_pi = 2.0 * math.pi
-    freqs = [hz[i] for i in idx]
-    om = two_pi * (np.concatenate(freqs) if len(freqs) > 1 else np.asarray(freqs[0], float))
-    edges, alpha = _fast.problems(
+    lat = [i for i in idx if problems[i][1] == "lateral"]
+    rod = [i for i in idx if problems[i][1] != "lateral"]
+    lat_res, rod_res = _fast.design_cell(
         problems[idx[0]][0],
-        [problems[i][1] for i in idx],
-        [problems[i][2] for i in idx],
+        [(problems[i][2], two_pi * hz[i]) for i in lat],
+        [(problems[i][1], two_pi * hz[i]) for i in rod],
         tension,
         two_pi * fmax_hz,
         two_pi * min_width_hz,
         clip,
-        [f.size for f in freqs],
-        om,
     )
-    return list(zip(edges, alpha, strict=True))
+    return [*zip(lat, lat_res, strict=True), *zip(rod, rod_res, strict=True)]

@@ -132,6 +132,40 @@ def _search(segs, keys, spins, tension, om_max, min_width, clip) -> tuple:
     )
 
 
+def design_cell(segs, lateral, rods, tension, om_max, min_width, clip):
+    """One cell's lateral and rod problems with their attenuations in one compiled call
+    (:func:`.jit_edges.cell_design`): ``lateral`` a list of (spin s |Omega|, omega (rad/s)
+    array) per lateral problem, ``rods`` a list of (family, omega array) per rod problem.
+    Returns (lateral [(edges Hz, alpha)], rods [(edges Hz, alpha)]), the problems in order;
+    the lateral problems share one grid, the rods another (as :func:`problems`)."""
+    assert _jit is not None
+    n_seg = len(segs)
+    lat = lateral_props(segs)
+    rod = np.stack([rod_props(segs, f) for f, _ in rods]) if rods else np.zeros((0, n_seg, 5))
+    lat_om = [np.asarray(om, dtype=float) for _, om in lateral]
+    rod_om = [np.asarray(om, dtype=float) for _, om in rods]
+    run: Any = _jit.cell_design  # a numba dispatcher: its signature is not typed
+    le, la, re, ra, status = run(
+        lat,
+        rod,
+        np.array([sp for sp, _ in lateral], dtype=float),
+        float(tension),
+        float(om_max),
+        float(min_width),
+        bool(clip),
+        float(_kernel.POINTS_PER_PI),
+        int(_kernel.MIN_POINTS),
+        np.array([o.size for o in lat_om], dtype=np.int64),
+        np.concatenate(lat_om) if lat_om else np.zeros(0),
+        np.array([o.size for o in rod_om], dtype=np.int64),
+        np.concatenate(rod_om) if rod_om else np.zeros(0),
+        float(_kernel.OMEGA_FLOOR),
+    )
+    if status:
+        _too_far(om_max)
+    return list(zip(le, la, strict=True)), list(zip(re, ra, strict=True))
+
+
 def _too_far(om_max):
     raise ValueError(
         "a stop band that starts below fmax_hz does not close below "
@@ -261,4 +295,7 @@ def warm_up() -> float:
         band_edges(segs, keys, spins, 0.0, 2.0 * np.pi * 50.0, 0.01)
         attenuation(segs, keys, spins, 0.0, np.array([0, 1]), om)
         problems(segs, fams, spins, 0.0, 2.0 * np.pi * 50.0, 0.01, True, [1, 1], om)
+    design_cell(
+        segs, [(1.0, om), (-1.0, om)], [("axial", om), ("torsional", om)], 0.0, 2e2, 0.01, True
+    )
     return time.perf_counter() - start

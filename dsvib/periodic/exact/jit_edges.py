@@ -288,3 +288,38 @@ def cell_problems(
         alphas.append(alpha[start : start + sizes[p]].copy())
         start += sizes[p]
     return edges_hz, alphas, status
+
+
+@compiled
+def cell_design(
+    lat,
+    rods,
+    lat_spins,
+    tension,
+    om_max,
+    min_width,
+    clip,
+    ppp,
+    min_points,
+    lat_sizes,
+    lat_omega,
+    rod_sizes,
+    rod_omega,
+    floor,
+):
+    """:func:`cell_problems` of one cell's lateral problems (``lat`` (n_segments, 5), one
+    problem per entry of ``lat_spins``) and of its rod problems (``rods`` (n_rods,
+    n_segments, 5)) in one call: (lateral edges Hz, lateral alpha, rod edges Hz, rod alpha,
+    status), the lists one entry per problem."""
+    props = np.empty((lat_spins.size, lat.shape[0], 5))
+    for p in range(lat_spins.size):
+        props[p] = lat
+    le, la, s1 = cell_problems(
+        True, props, lat_spins, tension, om_max, min_width, clip, ppp, min_points,
+        lat_sizes, lat_omega, floor,
+    )  # fmt: skip
+    re, ra, s2 = cell_problems(
+        False, rods, np.zeros(rods.shape[0]), tension, om_max, min_width, clip, ppp,
+        min_points, rod_sizes, rod_omega, floor,
+    )  # fmt: skip
+    return le, la, re, ra, max(s1, s2)

@@ -109,6 +109,14 @@ class SegmentWaves:
                 sign = "> 0" if i < _POSITIVE_FIELDS else ">= 0"
                 raise ValueError(f"{name} must be {sign}, got {v!r}")
 
+    def with_length(self, length: float) -> SegmentWaves:
+        """The same section and material over another ``length`` (m, > 0): only the new
+        length is checked (the rest was, when this one was built)."""
+        out = object.__new__(type(self))
+        out.__dict__.update(self.__dict__)
+        object.__setattr__(out, "length", checks.positive("length", length))
+        return out
+
     @classmethod
     def of(
         cls, segment: Segment, beam: str = "rayleigh", lateral_added_mass_per_length: float = 0.0
