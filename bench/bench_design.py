@@ -6,8 +6,9 @@ design is the ``full-scale-29-33hz`` preset (3 free variables, a band target, so
 default; lateral, both whirls). The evaluation kernel is the exact kernel for uniform segments when
 ``dsvib.periodic.exact`` is present, else the FE Bloch path; the baseline of the per-design
 evaluation is always the FE Bloch path, measured in the same run (ratio 1 until the exact
-kernel is merged). Times are wall time, best of several repetitions, BLAS pinned to one
-thread (threadpoolctl), as the optimiser runs one design per core.
+kernel is merged). Times are wall time, best of several repetitions (sub-millisecond
+calls timed as loops of many calls, divided), BLAS pinned to one thread (threadpoolctl), as
+the optimiser runs one design per core.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
-from timing import seconds, timed  # bench/ is on sys.path
+from timing import seconds, timed, timed_per_call  # bench/ is on sys.path
 
 ISSUE_CASE = """
 [pipe]
@@ -101,7 +102,7 @@ def main(argv=None) -> int:
         one = loads(ISSUE_CASE)
         grid = np.array([120.0])
         population = [_Problem(one, "steel", None, map).design(u) for u in _units(30, 3)]
-        single = timed(lambda: evaluate_many(one, [design], grid=grid), args.repeat)
+        single = timed_per_call(lambda: evaluate_many(one, [design], grid=grid), args.repeat, 200)
         # the compiled edge search alone (numba, float64: the cell is double-safe), and the
         # one-design evaluation with numba switched off (the NumPy exact path)
         from dsvib.design.evaluate import build_cell
@@ -109,17 +110,21 @@ def main(argv=None) -> int:
         from dsvib.periodic.exact import fast
 
         cell = build_cell(one, design)
-        edges_only = timed(lambda: exact.all_band_edges_hz(cell, 120.0, fmax_hz=200.0), args.repeat)
+        edges_only = timed_per_call(
+            lambda: exact.all_band_edges_hz(cell, 120.0, fmax_hz=200.0), args.repeat, 200
+        )
         compiled = fast.AVAILABLE
         fast.AVAILABLE = False
         try:
-            single_np = timed(lambda: evaluate_many(one, [design], grid=grid), args.repeat)
+            single_np = timed_per_call(
+                lambda: evaluate_many(one, [design], grid=grid), args.repeat, 10
+            )
             edges_np = timed(
                 lambda: exact.all_band_edges_hz(cell, 120.0, fmax_hz=200.0), args.repeat
             )
         finally:
             fast.AVAILABLE = compiled
-        batch = timed(lambda: evaluate_many(one, population, grid=grid), args.repeat)
+        batch = timed_per_call(lambda: evaluate_many(one, population, grid=grid), args.repeat, 10)
         per_cell = timed(lambda: _evaluate_fe(one, design, grid), args.repeat)
         saved = kernel._exact
         kernel._exact = None

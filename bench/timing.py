@@ -19,6 +19,13 @@ def timed(fn, repeat: int, warmup: int = 1) -> dict:
     return {"best": min(times), "median": float(np.median(times)), "max": max(times), "n": repeat}
 
 
+def timed_per_call(fn, repeat: int, number: int, warmup: int = 1) -> dict:
+    """``timed`` of a loop of ``number`` calls, divided by ``number``: the per-call time of a
+    sub-millisecond ``fn`` in steady state (as ``timeit`` does), without one call's jitter."""
+    out = timed(lambda: [fn() for _ in range(number)], repeat, warmup)
+    return {k: (v / number if k != "n" else v) for k, v in out.items()} | {"number": number}
+
+
 def timed_threads(fn, repeat: int, warmup: int = 1) -> dict:
     """``timed`` with BLAS free (``default``) and pinned to one thread (``1``)."""
     from threadpoolctl import threadpool_limits
