@@ -285,5 +285,5 @@ def test_warm_up_reaches_every_compiled_entry():
     from dsvib.periodic.exact import jit_edges
 
     assert fast.warm_up() >= 0.0
-    for fn in (jit_edges.cell_edges, jit_edges.attenuation, jit_edges.cell_problems):
+    for fn in (jit_edges.cell_edges, jit_edges.attenuation, jit_edges.cell_design):
         assert fn.signatures, fn

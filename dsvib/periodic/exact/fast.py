@@ -97,25 +97,6 @@ def attenuation(segs, keys, spins, tension: float, which, omega) -> np.ndarray:
     )
 
 
-def problems(segs, families, spins, tension: float, om_max, min_width, clip, sizes, omega):
-    """:func:`band_edges` and :func:`attenuation` of one batch of one cell in one compiled
-    call: ``families`` (all lateral or all rods) and ``spins`` one per problem; ``omega``
-    (rad/s) the attenuation frequencies of every problem in turn, ``sizes`` how many are
-    each one's. Returns (edges, alphas): lists of (m, 2) arrays in **Hz** and of the
-    attenuations (nepers per cell), one per problem."""
-    assert _jit is not None
-    run: Any = _jit.cell_problems  # a numba dispatcher: its signature is not typed
-    e, alpha, status = run(
-        *_search(segs, [(f, None) for f in families], spins, tension, om_max, min_width, clip),
-        np.asarray(sizes, dtype=np.int64),
-        np.asarray(omega, dtype=float),
-        float(_kernel.OMEGA_FLOOR),
-    )
-    if status:
-        _too_far(om_max)
-    return e, alpha
-
-
 def _search(segs, keys, spins, tension, om_max, min_width, clip) -> tuple:
     """The leading arguments of the compiled edge search (:func:`.jit_edges.cell_edges`)."""
     lateral, props = _props(segs, keys)
@@ -123,6 +104,13 @@ def _search(segs, keys, spins, tension, om_max, min_width, clip) -> tuple:
         lateral,
         props,
         np.asarray(spins, dtype=float),
+        *_settings(tension, om_max, min_width, clip),
+    )
+
+
+def _settings(tension, om_max, min_width, clip) -> tuple:
+    """The search settings every compiled entry takes after the cell and the spins."""
+    return (
         float(tension),
         float(om_max),
         float(min_width),
@@ -137,7 +125,7 @@ def design_cell(segs, lateral, rods, tension, om_max, min_width, clip):
     (:func:`.jit_edges.cell_design`): ``lateral`` a list of (spin s |Omega|, omega (rad/s)
     array) per lateral problem, ``rods`` a list of (family, omega array) per rod problem.
     Returns (lateral [(edges Hz, alpha)], rods [(edges Hz, alpha)]), the problems in order;
-    the lateral problems share one grid, the rods another (as :func:`problems`)."""
+    the lateral problems share one grid, the rods another."""
     assert _jit is not None
     n_seg = len(segs)
     lat = lateral_props(segs)
@@ -149,12 +137,7 @@ def design_cell(segs, lateral, rods, tension, om_max, min_width, clip):
         lat,
         rod,
         np.array([sp for sp, _ in lateral], dtype=float),
-        float(tension),
-        float(om_max),
-        float(min_width),
-        bool(clip),
-        float(_kernel.POINTS_PER_PI),
-        int(_kernel.MIN_POINTS),
+        *_settings(tension, om_max, min_width, clip),
         np.array([o.size for o in lat_om], dtype=np.int64),
         np.concatenate(lat_om) if lat_om else np.zeros(0),
         np.array([o.size for o in rod_om], dtype=np.int64),
@@ -294,7 +277,6 @@ def warm_up() -> float:
         keys = [(f, None) for f in fams]
         band_edges(segs, keys, spins, 0.0, 2.0 * np.pi * 50.0, 0.01)
         attenuation(segs, keys, spins, 0.0, np.array([0, 1]), om)
-        problems(segs, fams, spins, 0.0, 2.0 * np.pi * 50.0, 0.01, True, [1, 1], om)
     design_cell(
         segs, [(1.0, om), (-1.0, om)], [("axial", om), ("torsional", om)], 0.0, 2e2, 0.01, True
     )
