@@ -213,18 +213,11 @@ def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> l
             signed.append(s)
     signed_arr = np.asarray(signed, dtype=float)
     ppp, least = float(_kernel.POINTS_PER_PI), int(_kernel.MIN_POINTS)
-    out: list[list] = [[] for _ in range(7)]
-
-    def add(d, r, fam, whirl, e, op):
-        n = len(e)
-        out[0].append(np.full(n, d))
-        out[1].append(np.full(n, r))
-        out[2].append(np.full(n, fam, dtype=object))
-        out[3].append(np.full(n, whirl, dtype=object))
-        out[4].append(e[:, 0])
-        out[5].append(e[:, 1])
-        out[6].append(np.asarray(op, dtype=bool))
-
+    # one entry per problem (its labels) and its (m, 2) edges and (m,) open flags; the
+    # per-band arrays are built once at the end (np.repeat over the band counts)
+    labels: list[tuple] = []
+    found: list[np.ndarray] = []
+    opens: list[np.ndarray] = []
     for d in np.asarray(ids).tolist():
         tension = float(arrays.tension[d])
         if "lateral" in families:
@@ -234,8 +227,9 @@ def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> l
             )
             if status:
                 _too_far(om_max)
-            for (j, w), ek, ok in zip(keys, e, op, strict=True):
-                add(d, j, "lateral", w, ek, ok)
+            labels += [(d, j, "lateral", w) for j, w in keys]
+            found += e
+            opens += op
         if rods:
             props = np.stack([rod_props[f][d] for f in rods])
             e, op, status = _jit.cell_edges(
@@ -244,11 +238,20 @@ def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> l
             if status:
                 _too_far(om_max)
             for j in range(len(rpms)):  # the rods do not feel the speed
-                for f, ek, ok in zip(rods, e, op, strict=True):
-                    add(d, j, f, None, ek, ok)
-    if not out[0]:
+                labels += [(d, j, f, None) for f in rods]
+                found += e
+                opens += op
+    if not labels:
         return []
-    return [tuple(np.concatenate(col) for col in out)]
+    counts = np.array([len(e) for e in found])
+    edges = np.concatenate(found) if counts.sum() else np.zeros((0, 2))
+    cols = list(zip(*labels, strict=True))
+    design = np.repeat(np.array(cols[0], dtype=int), counts)
+    rpm_index = np.repeat(np.array(cols[1], dtype=int), counts)
+    family = np.repeat(np.array(cols[2], dtype=object), counts)
+    whirl = np.repeat(np.array(cols[3], dtype=object), counts)
+    flags = np.concatenate(opens).astype(bool) if counts.sum() else np.zeros(0, bool)
+    return [(design, rpm_index, family, whirl, edges[:, 0], edges[:, 1], flags)]
 
 
 def warm_up() -> float:
