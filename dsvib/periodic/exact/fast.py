@@ -212,46 +212,60 @@ def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> l
             keys.append((j, w))
             signed.append(s)
     signed_arr = np.asarray(signed, dtype=float)
-    ppp, least = float(_kernel.POINTS_PER_PI), int(_kernel.MIN_POINTS)
-    # one entry per problem (its labels) and its (m, 2) edges and (m,) open flags; the
-    # per-band arrays are built once at the end (np.repeat over the band counts)
-    labels: list[tuple] = []
-    found: list[np.ndarray] = []
-    opens: list[np.ndarray] = []
-    for d in np.asarray(ids).tolist():
-        tension = float(arrays.tension[d])
-        if "lateral" in families:
-            props = np.repeat(lat[d][None], len(keys), axis=0)
-            e, op, status = _jit.cell_edges(
-                True, props, signed_arr, tension, om_max, min_width, clip, ppp, least
-            )
-            if status:
-                _too_far(om_max)
-            labels += [(d, j, "lateral", w) for j, w in keys]
-            found += e
-            opens += op
-        if rods:
-            props = np.stack([rod_props[f][d] for f in rods])
-            e, op, status = _jit.cell_edges(
-                False, props, np.zeros(len(rods)), 0.0, om_max, min_width, clip, ppp, least
-            )
-            if status:
-                _too_far(om_max)
-            for j in range(len(rpms)):  # the rods do not feel the speed
-                labels += [(d, j, f, None) for f in rods]
-                found += e
-                opens += op
-    if not labels:
+    ids = np.asarray(ids, dtype=np.int64)
+    if not ids.size:
         return []
-    counts = np.array([len(e) for e in found])
-    edges = np.concatenate(found) if counts.sum() else np.zeros((0, 2))
-    cols = list(zip(*labels, strict=True))
-    design = np.repeat(np.array(cols[0], dtype=int), counts)
-    rpm_index = np.repeat(np.array(cols[1], dtype=int), counts)
-    family = np.repeat(np.array(cols[2], dtype=object), counts)
-    whirl = np.repeat(np.array(cols[3], dtype=object), counts)
-    flags = np.concatenate(opens).astype(bool) if counts.sum() else np.zeros(0, bool)
-    return [(design, rpm_index, family, whirl, edges[:, 0], edges[:, 1], flags)]
+    nr = len(rods)
+    rod_all = (
+        np.stack([rod_props[f][ids] for f in rods], axis=1)
+        if rods
+        else np.zeros((ids.size, 0, lat.shape[1], 5))
+    )
+    run: Any = _jit.batch_cells  # a numba dispatcher: its signature is not typed
+    cell, prob, lo, hi, op, status = run(
+        np.ascontiguousarray(lat[ids]),
+        np.ascontiguousarray(rod_all),
+        signed_arr,
+        np.ascontiguousarray(arrays.tension[ids], dtype=float),
+        *_settings(0.0, om_max, min_width, clip)[1:],
+        "lateral" in families,
+    )
+    if status:
+        _too_far(om_max)
+    nk = len(keys) if "lateral" in families else 0
+    # problem labels: the lateral ones (speed, whirl), then the rods (family), whose bands
+    # hold at every speed
+    lat_rpm = np.array([j for j, _ in keys], dtype=int)
+    lat_whirl = np.array([w for _, w in keys], dtype=object)
+    is_lat = prob < nk
+    design = ids[cell]
+    parts = [
+        (
+            design[is_lat],
+            lat_rpm[prob[is_lat]],
+            np.full(int(is_lat.sum()), "lateral", dtype=object),
+            lat_whirl[prob[is_lat]],
+            lo[is_lat],
+            hi[is_lat],
+            op[is_lat],
+        )
+    ]
+    rod_sel = ~is_lat
+    rod_family = np.array(rods, dtype=object)[prob[rod_sel] - nk] if nr else np.zeros(0, object)
+    for j in range(len(rpms)):  # the rods do not feel the speed
+        n = int(rod_sel.sum())
+        parts.append(
+            (
+                design[rod_sel],
+                np.full(n, j, dtype=int),
+                rod_family,
+                np.full(n, None, dtype=object),
+                lo[rod_sel],
+                hi[rod_sel],
+                op[rod_sel],
+            )
+        )
+    return [tuple(np.concatenate(col) for col in zip(*parts, strict=True))]
 
 
 def warm_up() -> float:
@@ -282,5 +296,14 @@ def warm_up() -> float:
         attenuation(segs, keys, spins, 0.0, np.array([0, 1]), om)
     design_cell(
         segs, [(1.0, om), (-1.0, om)], [("axial", om), ("torsional", om)], 0.0, 2e2, 0.01, True
+    )
+    rods = np.stack([rod_props(segs, f) for f in ("axial", "torsional")])[None]
+    _jit.batch_cells(
+        lateral_props(segs)[None],
+        rods,
+        np.array([1.0, -1.0]),
+        np.zeros(1),
+        *_settings(0.0, 2e2, 0.01, True)[1:],
+        True,
     )
     return time.perf_counter() - start

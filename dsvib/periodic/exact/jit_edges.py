@@ -323,3 +323,58 @@ def cell_design(
         min_points, rod_sizes, rod_omega, floor,
     )  # fmt: skip
     return le, la, re, ra, max(s1, s2)
+
+
+@compiled
+def _grow(d, p, lo, hi, op):
+    n = 2 * d.size
+    d2, p2 = np.empty(n, np.int64), np.empty(n, np.int64)
+    lo2, hi2, op2 = np.empty(n), np.empty(n), np.empty(n, np.bool_)
+    d2[: d.size], p2[: d.size], lo2[: d.size], hi2[: d.size], op2[: d.size] = d, p, lo, hi, op
+    return d2, p2, lo2, hi2, op2
+
+
+@compiled
+def batch_cells(lat, rods, spins, tensions, om_max, min_width, clip, ppp, min_points, do_lat):
+    """:func:`cell_edges` of many cells, one cell at a time (so a cell's bands do not depend
+    on the others): ``lat`` (N, n_segments, 5) with the lateral problems ``spins`` of every
+    cell (if ``do_lat``), ``rods`` (N, n_rods, n_segments, 5). Returns flat arrays, one entry
+    per band: cell, problem (lateral 0..len(spins)-1, then the rods), lower, upper (rad/s),
+    open, and the status of :func:`cell_edges`."""
+    cap = 256
+    d_out, p_out = np.empty(cap, np.int64), np.empty(cap, np.int64)
+    lo_out, hi_out, op_out = np.empty(cap), np.empty(cap), np.empty(cap, np.bool_)
+    m = 0
+    status = 0
+    nk = spins.size if do_lat else 0
+    nr = rods.shape[1]
+    for c in range(lat.shape[0]):
+        for kind in range(2):
+            if kind == 0:
+                if nk == 0:
+                    continue
+                props = np.empty((nk, lat.shape[1], 5))
+                for q in range(nk):
+                    props[q] = lat[c]
+                e, op, s = cell_edges(
+                    True, props, spins, tensions[c], om_max, min_width, clip, ppp, min_points
+                )
+                first = 0
+            else:
+                if nr == 0:
+                    continue
+                e, op, s = cell_edges(
+                    False, rods[c], np.zeros(nr), 0.0, om_max, min_width, clip, ppp, min_points
+                )
+                first = nk
+            status = max(status, s)
+            for q in range(len(e)):
+                for k in range(e[q].shape[0]):
+                    if m == d_out.size:
+                        d_out, p_out, lo_out, hi_out, op_out = _grow(
+                            d_out, p_out, lo_out, hi_out, op_out
+                        )
+                    d_out[m], p_out[m] = c, first + q
+                    lo_out[m], hi_out[m], op_out[m] = e[q][k, 0], e[q][k, 1], op[q][k]
+                    m += 1
+    return d_out[:m], p_out[:m], lo_out[:m], hi_out[:m], op_out[:m], status
