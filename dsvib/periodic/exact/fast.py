@@ -298,7 +298,8 @@ def warm_up() -> float:
         segs, [(1.0, om), (-1.0, om)], [("axial", om), ("torsional", om)], 0.0, 2e2, 0.01, True
     )
     rods = np.stack([rod_props(segs, f) for f in ("axial", "torsional")])[None]
-    _jit.batch_cells(
+    run: Any = _jit.batch_cells  # a numba dispatcher: its signature is not typed
+    run(
         lateral_props(segs)[None],
         rods,
         np.array([1.0, -1.0]),
