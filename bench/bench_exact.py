@@ -176,14 +176,14 @@ def main(argv=None) -> int:
         err_prec = max(
             [float((np.abs(dbl[k] - ext[k]) / ext[k]).max()) for k in ext if ext[k].size]
         )
-        fast = timed_threads(ours, args.repeat)
+        fast = timed_threads(ours, args.repeat, number=100)  # sub-ms: loops of calls
         fast_ext = timed_threads(
             lambda cell=cell, rpm=rpm: exact.all_band_edges_hz(
                 cell, rpm, fmax_hz=FMAX_HZ, precision="extended"
             ),
             args.repeat,
         )
-        fast_clip = timed_threads(ours_clip, args.repeat)
+        fast_clip = timed_threads(ours_clip, args.repeat, number=100)
         base = timed_threads(
             lambda cell=cell, rpm=rpm: stop_bands(cell, rpm, FMAX_HZ), args.baseline_repeat
         )

@@ -26,13 +26,19 @@ def timed_per_call(fn, repeat: int, number: int, warmup: int = 1) -> dict:
     return {k: (v / number if k != "n" else v) for k, v in out.items()} | {"number": number}
 
 
-def timed_threads(fn, repeat: int, warmup: int = 1) -> dict:
-    """``timed`` with BLAS free (``default``) and pinned to one thread (``1``)."""
+def timed_threads(fn, repeat: int, warmup: int = 1, number: int = 1) -> dict:
+    """``timed`` with BLAS free (``default``) and pinned to one thread (``1``); with
+    ``number`` > 1, per call of loops of ``number`` calls (:func:`timed_per_call`)."""
     from threadpoolctl import threadpool_limits
 
-    out = {"default": timed(fn, repeat, warmup)}
+    def run():
+        if number > 1:
+            return timed_per_call(fn, repeat, number, warmup)
+        return timed(fn, repeat, warmup)
+
+    out = {"default": run()}
     with threadpool_limits(limits=1, user_api="blas"):
-        out["1"] = timed(fn, repeat, warmup)
+        out["1"] = run()
     out["faster"] = "1" if out["1"]["best"] <= out["default"]["best"] else "default"
     out["best"] = out[out["faster"]]["best"]
     return out

@@ -85,8 +85,8 @@ def test_lab_cell_runs_compiled_in_double(monkeypatch):
     assert waves_precision(segs) != np.float64  # NumPy alone: extended
     assert fast.usable(segs, waves_precision(segs, "auto", DOUBLE_RTOL))
     calls = []
-    real = fast.band_edges
-    monkeypatch.setattr(fast, "band_edges", lambda *a, **k: calls.append(1) or real(*a, **k))
+    real = fast.design_cell
+    monkeypatch.setattr(fast, "design_cell", lambda *a, **k: calls.append(1) or real(*a, **k))
     for rpm in (0.0, 1920.0):
         a = exact.all_band_edges_hz(cell, rpm, fmax_hz=200.0)
         with monkeypatch.context() as m:

@@ -149,23 +149,30 @@ def _compiled_edges_hz(
     check_phase(segs, rpm, force, fmax_hz, "fmax_hz")
     spin = abs(rpm_to_rad_s(rpm))
     fams = normalise_families(families)
-    batches = []
+    lat_keys: list = []
+    signs: list = []
     if "lateral" in fams:
         if spin > 0.0:
             chosen = (whirl,) if isinstance(whirl, str) else tuple(whirl)
-            dirs = [w for w in WHIRLS if w in chosen]
-            signs = {WHIRLS[0]: spin, WHIRLS[1]: -spin}
-            batches.append(([("lateral", w) for w in dirs], [signs[w] for w in dirs]))
+            lat_keys = [("lateral", w) for w in WHIRLS if w in chosen]
+            signs = [spin if w == WHIRLS[0] else -spin for _, w in lat_keys]
         else:
-            batches.append(([("lateral", None)], [0.0]))
-    rods = [(f, None) for f in fams if f != "lateral"]
-    if rods:
-        batches.append((rods, [0.0] * len(rods)))
-    out = {}
-    for keys, spins in batches:
-        e, _ = fast.band_edges(segs, keys, spins, force, hz_to_rad_s(fmax_hz), min_w)
-        for key, ek in zip(keys, e, strict=True):
-            out[key] = ek / (2.0 * np.pi)
+            lat_keys, signs = [("lateral", None)], [0.0]
+    rods = [f for f in fams if f != "lateral"]
+    none = np.zeros(0)
+    # one compiled call for both kinds (the lateral problems share a grid, the rods another,
+    # as two calls of fast.band_edges would: the same edges); no attenuation asked
+    lat_res, rod_res = fast.design_cell(
+        segs,
+        [(s, none) for s in signs],
+        [(f, none) for f in rods],
+        force,
+        hz_to_rad_s(fmax_hz),
+        min_w,
+        False,
+    )
+    out = {key: e for key, (e, _) in zip(lat_keys, lat_res, strict=True)}
+    out.update({(f, None): e for f, (e, _) in zip(rods, rod_res, strict=True)})
     return out
 
 
