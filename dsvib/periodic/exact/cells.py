@@ -42,7 +42,9 @@ def cell_waves(
             a + fluid_added_mass(s.section, fluid)
             for s, a in zip(cell.segments, added, strict=True)
         ]
-    return tuple(SegmentWaves.of(s, beam, a) for s, a in zip(cell.segments, added, strict=True))
+    return tuple(
+        SegmentWaves._checked(s, beam, a) for s, a in zip(cell.segments, added, strict=True)
+    )
 
 
 def cell_tension(cell: UnitCell, tension) -> float:

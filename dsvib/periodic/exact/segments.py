@@ -141,6 +141,12 @@ class SegmentWaves:
             raise TypeError(f"segment must be a Segment, got {type(segment).__name__}")
         checks.choice("beam", beam, BEAM_THEORIES)
         added = checks.non_negative("lateral_added_mass_per_length", lateral_added_mass_per_length)
+        return cls._checked(segment, beam, added)
+
+    @classmethod
+    def _checked(cls, segment: Segment, beam: str, added: float) -> SegmentWaves:
+        """:meth:`of` with ``beam`` and ``added`` already checked by the caller (a cell's
+        :func:`~.cells.cell_waves` checks them once for all its segments)."""
         sec, mat = segment.section, segment.material
         if not sec.is_axisymmetric:
             raise ValueError(
