@@ -68,6 +68,20 @@ def rod_props(segs, family: str) -> np.ndarray:
     return np.array(rows, dtype=float)
 
 
+def _rods_props(segs, families) -> np.ndarray:
+    """(n_families, n_segments, 5): :func:`rod_props` of each family, in one array."""
+    rows = []
+    for f in families:
+        axial = f == "axial"
+        fam = []
+        for s in segs:
+            k = s.axial_stiffness if axial else s.torsional_stiffness
+            m = s.axial_inertia if axial else s.torsional_inertia
+            fam.append((s.length, math.sqrt(m / k), math.sqrt(k * m), 0.0, 0.0))
+        rows.append(fam)
+    return np.array(rows, dtype=float)
+
+
 def _props(segs, keys):
     if _jit is None:
         raise RuntimeError("the compiled exact kernel needs numba (pip install numba)")
@@ -129,7 +143,7 @@ def design_cell(segs, lateral, rods, tension, om_max, min_width, clip):
     assert _jit is not None
     n_seg = len(segs)
     lat = lateral_props(segs)
-    rod = np.stack([rod_props(segs, f) for f, _ in rods]) if rods else np.zeros((0, n_seg, 5))
+    rod = _rods_props(segs, [f for f, _ in rods]) if rods else np.zeros((0, n_seg, 5))
     lat_om = [np.asarray(om, dtype=float) for _, om in lateral]
     rod_om = [np.asarray(om, dtype=float) for _, om in rods]
     run: Any = _jit.cell_design  # a numba dispatcher: its signature is not typed
