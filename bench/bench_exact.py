@@ -268,11 +268,17 @@ def main(argv=None) -> int:
             base_designs,
             f"amortised over {n_designs} x {rpms.size} vs FE on the batch's designs",
         )
+        # informational: the batch's random designs are not the preset cell (the full-scale
+        # ones have 12-15 bands below 200 Hz where the preset has 4, and the exact search
+        # costs per edge while the FE cost hardly depends on the bands); the row against the
+        # batch's own designs above is the like-for-like one
         row(
             f"batched design evaluation, {label}, vs preset",
             amort,
             base,
-            f"amortised over {n_designs} x {rpms.size} vs FE on the preset cell",
+            f"amortised over {n_designs} x {rpms.size} vs FE on the preset cell (other cells)",
+            target_s=None,
+            ratio_target=0.0,
         )
         # 10^4 design evaluations in batches of n_designs x R (the optimiser's budget)
         n_calls = int(np.ceil(1e4 / per))
