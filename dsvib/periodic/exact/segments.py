@@ -110,8 +110,7 @@ class SegmentWaves:
                 raise ValueError(f"{name} must be {sign}, got {v!r}")
 
     def with_length(self, length: float) -> SegmentWaves:
-        """The same section and material over another ``length`` (m, > 0): only the new
-        length is checked (the rest was, when this one was built)."""
+        """The same section and material over another ``length`` (m, > 0, checked)."""
         out = object.__new__(type(self))
         out.__dict__.update(self.__dict__)
         object.__setattr__(out, "length", checks.positive("length", length))
@@ -145,8 +144,7 @@ class SegmentWaves:
 
     @classmethod
     def _checked(cls, segment: Segment, beam: str, added: float) -> SegmentWaves:
-        """:meth:`of` with ``beam`` and ``added`` already checked by the caller (a cell's
-        :func:`~.cells.cell_waves` checks them once for all its segments)."""
+        """:meth:`of`, ``beam`` and ``added`` checked by the caller (:func:`~.cells.cell_waves`)."""
         sec, mat = segment.section, segment.material
         if not sec.is_axisymmetric:
             raise ValueError(
