@@ -285,6 +285,6 @@ def test_warm_up_reaches_every_compiled_entry():
     from dsvib.periodic.exact import jit_edges
 
     assert fast.warm_up() >= 0.0
-    entries = (jit_edges.cell_edges, jit_edges.attenuation, jit_edges.cell_design)
+    entries = (jit_edges.attenuation, jit_edges.cell_design)
     for fn in (*entries, jit_edges.batch_cells):
         assert fn.signatures, fn

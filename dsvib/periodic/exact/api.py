@@ -161,7 +161,7 @@ def _compiled_edges_hz(
     rods = [f for f in fams if f != "lateral"]
     none = np.zeros(0)
     # one compiled call for both kinds (the lateral problems share a grid, the rods another,
-    # as two calls of fast.band_edges would: the same edges); no attenuation asked
+    # as two separate compiled searches would: the same edges); no attenuation asked
     lat_res, rod_res = fast.design_cell(
         segs,
         [(s, none) for s in signs],

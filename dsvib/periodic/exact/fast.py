@@ -6,8 +6,9 @@ cell double-safe by :func:`.precision.waves_precision` at
 :data:`~.precision.DOUBLE_RTOL` (eps x stiffness ratio <= 1e-5; the lab cell of Table 3.1,
 estimate 2.4e-6, is, and its compiled double edges lie within 2.8e-7 of the extended
 ones; numba has no long double, so a cell past that runs on the NumPy path in extended
-precision) and no Timoshenko segment. :func:`band_edges` then returns the same edges as
-:func:`.kernel.edges` / :func:`.kernel.edges_flat` (the same algorithm, :mod:`.jit_edges`).
+precision) and no Timoshenko segment. :func:`design_cell` and :func:`batch_rows` then
+return the same edges as :func:`.kernel.edges` / :func:`.kernel.edges_flat` (the same
+algorithm, :mod:`.jit_edges`).
 """
 
 from __future__ import annotations
@@ -96,7 +97,7 @@ def _props(segs, keys):
 
 def attenuation(segs, keys, spins, tension: float, which, omega) -> np.ndarray:
     """Attenuation (nepers per cell) of the least attenuated wave of problem ``which[j]``
-    (an index into ``keys``, as :func:`band_edges`) at ``omega[j]`` rad/s: the batch
+    (an index into ``keys``) at ``omega[j]`` rad/s: the batch
     attenuation of :func:`dsvib.design.kernel.batch` (0 at omega = 0)."""
     lateral, props = _props(segs, keys)
     assert _jit is not None
@@ -108,17 +109,6 @@ def attenuation(segs, keys, spins, tension: float, which, omega) -> np.ndarray:
         np.asarray(which, dtype=np.int64),
         np.asarray(omega, dtype=float),
         float(_kernel.OMEGA_FLOOR),
-    )
-
-
-def _search(segs, keys, spins, tension, om_max, min_width, clip) -> tuple:
-    """The leading arguments of the compiled edge search (:func:`.jit_edges.cell_edges`)."""
-    lateral, props = _props(segs, keys)
-    return (
-        lateral,
-        props,
-        np.asarray(spins, dtype=float),
-        *_settings(tension, om_max, min_width, clip),
     )
 
 
@@ -168,28 +158,6 @@ def _too_far(om_max):
         "a stop band that starts below fmax_hz does not close below "
         f"{100.0 * om_max / (2 * np.pi):.4g} Hz"
     )
-
-
-def band_edges(
-    segs,
-    keys,
-    spins,
-    tension: float,
-    om_max: float,
-    min_width: float,
-    clip: bool = False,
-):
-    """Edges (rad/s) of one batch of one cell: ``keys`` the (family, whirl) of each problem
-    (all lateral or all rods), ``spins`` s |Omega| of each (0 for rods).
-
-    Returns ``(edges, open)``: lists of (m, 2) arrays and (m,) flags, one per problem, as
-    :func:`.kernel.edges_flat` split by problem. Raises ValueError where that does (a band
-    starting below om_max that does not close below 100 om_max)."""
-    assert _jit is not None
-    e, op, status = _jit.cell_edges(*_search(segs, keys, spins, tension, om_max, min_width, clip))
-    if status:
-        _too_far(om_max)
-    return list(e), list(op)
 
 
 def batch_rows(arrays, ids, rpms, spins, families, om_max, min_width, clip) -> list[tuple]:
@@ -306,7 +274,6 @@ def warm_up() -> float:
         (("axial", "torsional"), [0.0, 0.0]),
     ):
         keys = [(f, None) for f in fams]
-        band_edges(segs, keys, spins, 0.0, 2.0 * np.pi * 50.0, 0.01)
         attenuation(segs, keys, spins, 0.0, np.array([0, 1]), om)
     design_cell(
         segs, [(1.0, om), (-1.0, om)], [("axial", om), ("torsional", om)], 0.0, 2e2, 0.01, True
